@@ -5,6 +5,8 @@
 #include <mbgen/jacobian.hpp>
 #include <mbgen/parameters.hpp>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -52,15 +54,42 @@ Phantom phantom(const PointMotion& joint, const PointMotion& base, double phi, d
   return p;
 }
 
+// the origin of a body whose CoM, `offset` in body axes, moves as `com`; angle phi = theta - pi
+PointMotion body_origin(const PointMotion& com, const AngleMotion& a, const Eigen::Vector2d& offset) {
+  const double phi = a.theta - M_PI;
+  const Eigen::Vector2d r = Eigen::Rotation2Dd(phi) * offset;  // origin -> CoM, world
+  const Eigen::Vector2d jr(-r.y(), r.x());                       // z x r
+  return {com.p - r, com.v - a.omega * jr, com.a - a.alpha * jr + a.omega * a.omega * r};
+}
+
 }  // namespace
 
+ComOffsets com_offsets(const leg::Parameters& p) {
+  ComOffsets c;
+  const std::array<int, kNumSegments> bodies = {kFootBody, kShankBody, kThighBody};
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto& com = p.com[static_cast<std::size_t>(bodies[k])];
+    c[k] = {com[0], com[1]};
+  }
+  return c;
+}
+
 LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres) {
+  return winter_leg_state(k, p, centres, com_offsets(p));
+}
+
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres,
+                          const ComOffsets& data_com) {
   const AngleMotion& foot = k.segment[0];
   const AngleMotion& shank = k.segment[1];
   const AngleMotion& thigh = k.segment[2];
+  // the points the model's ankle, knee and hip follow
+  std::array<PointMotion, kNumSegments> joint = k.joint;
+  if (centres == JointCentres::kComs) {
+    for (std::size_t s = 0; s < joint.size(); ++s) joint[s] = body_origin(k.com[s], k.segment[s], data_com[s]);
+  }
   LegState x;
-  // hip translation: the greater-trochanter marker
-  const PointMotion& hip = k.joint[2];
+  const PointMotion& hip = joint[2];
   x.q.segment<2>(kHipX) = hip.p;
   x.qd.segment<2>(kHipX) = hip.v;
   x.qdd.segment<2>(kHipX) = hip.a;
@@ -76,10 +105,10 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, Jo
   x.qdd[kAnkle] = foot.alpha - shank.alpha;
   if (centres == JointCentres::kFixedLengths) return x;
 
-  // phantoms: knee marker relative to hip + L_thigh e, ankle marker relative to knee marker + L_shank e
+  // phantoms: knee relative to hip + L_thigh e, ankle relative to knee + L_shank e
   const double l_thigh = p.origin[kKneeX][0], l_shank = p.origin[kAnkleX][0];
-  const Phantom knee = phantom(k.joint[1], hip, thigh.theta - M_PI, thigh.omega, thigh.alpha, l_thigh);
-  const Phantom ankle = phantom(k.joint[0], k.joint[1], shank.theta - M_PI, shank.omega, shank.alpha, l_shank);
+  const Phantom knee = phantom(joint[1], hip, thigh.theta - M_PI, thigh.omega, thigh.alpha, l_thigh);
+  const Phantom ankle = phantom(joint[0], joint[1], shank.theta - M_PI, shank.omega, shank.alpha, l_shank);
   x.q.segment<2>(kKneeX) = knee.d;
   x.qd.segment<2>(kKneeX) = knee.dd;
   x.qdd.segment<2>(kKneeX) = knee.ddd;
@@ -116,11 +145,33 @@ ChainLoads generated_joint_loads(const LegState& x, const Load& external, const 
   return joint_loads_from_tau(x.q, tau, p);
 }
 
+std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters& p) {
+  const auto poses = leg::body_poses(q, p);
+  return {poses[kFootBody].topRightCorner<2, 1>(), poses[kShankBody].topRightCorner<2, 1>(),
+          poses[kThighBody].topRightCorner<2, 1>()};
+}
+
+ChainLoads moments_about(const ChainLoads& loads, const std::array<Eigen::Vector2d, kNumSegments>& from,
+                         const std::array<Eigen::Vector2d, kNumSegments>& centre) {
+  ChainLoads out = loads;
+  for (std::size_t j = 0; j < out.size(); ++j) out[j].M += cross2(from[j] - centre[j], loads[j].F);
+  return out;
+}
+
 std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres) {
+  return run_generated(s, p, centres, com_offsets(p));
+}
+
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres,
+                                      const ComOffsets& data_com) {
   std::vector<ChainLoads> loads;
   loads.reserve(s.kinematics.size());
   for (std::size_t i = 0; i < s.kinematics.size(); ++i) {
-    loads.push_back(generated_joint_loads(winter_leg_state(s.kinematics[i], p, centres), s.chain[i].external, p));
+    const FrameKinematics& k = s.kinematics[i];
+    const LegState x = winter_leg_state(k, p, centres, data_com);
+    const ChainLoads at_model = generated_joint_loads(x, s.chain[i].external, p);
+    // Winter takes the moments about the markers
+    loads.push_back(moments_about(at_model, model_joint_centres(x.q, p), {k.joint[0].p, k.joint[1].p, k.joint[2].p}));
   }
   return loads;
 }

@@ -8,6 +8,7 @@
 #include "winter_data.hpp"
 #include "winter_leg.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,23 +25,42 @@ struct LegState {
   LegVector q = LegVector::Zero(), qd = LegVector::Zero(), qdd = LegVector::Zero();
 };
 
-/// \brief Where the knee and ankle centres come from.
+/// \brief How route 2 chooses the hip translation and the phantom translations from the data.
 enum class JointCentres {
-  kMarkers,       ///< phantom translations follow Winter's knee and ankle markers
-  kFixedLengths,  ///< phantoms locked at 0: the model's fixed thigh and shank lengths
+  kComs,          ///< body frames placed so that each body's CoM follows Winter's Table A.3 CoM
+  kMarkers,       ///< joint centres on Winter's hip, knee and ankle markers (Table A.2)
+  kFixedLengths,  ///< hip on its marker, phantoms locked at 0: the model's fixed thigh and shank lengths
 };
+
+/// \brief Where Winter's tabulated CoM sits in each body's axes (m), [foot, shank, thigh].
+using ComOffsets = std::array<Eigen::Vector2d, kNumSegments>;
+
+/// \brief The CoM offsets (x, y of `com`) of the foot, shank and thigh in `p`.
+ComOffsets com_offsets(const leg::Parameters& p);
 
 /// \brief q, qd, qdd of winter_leg for one frame of Winter's data.
 ///
 /// Angles: q_thigh = theta_thigh - pi (absolute), q_knee = theta_leg - theta_thigh,
 /// q_ankle = theta_foot - theta_leg; rates and accelerations likewise (Table A.3).
-/// Hip translation: the greater-trochanter marker with its tabulated velocity and
-/// acceleration (Table A.2). Phantoms (kMarkers): the knee (ankle) marker minus the
-/// rigid-chain knee (ankle), \f$d = R^T w\f$ in thigh (shank) axes, with
+/// The translations put the model's hip, knee and ankle (the origins of thigh, shank
+/// and foot) on three moving points o_k: for kComs, the body origins whose CoM is
+/// Winter's, \f$o = c - r\f$, \f$\dot o = \dot c - \omega\times r\f$,
+/// \f$\ddot o = \ddot c - \alpha\times r + \omega^2 r\f$ with \f$r = R(\phi)\,\mathrm{com}\f$
+/// and c the Table A.3 CoM with its tabulated derivatives; for kMarkers, the greater
+/// trochanter, knee and ankle markers with their Table A.2 derivatives. Hip translation:
+/// o_thigh. Phantoms: o_shank (o_foot) minus the rigid-chain point o_thigh + L_thigh e
+/// (o_shank + L_shank e), \f$d = R^T w\f$ in thigh (shank) axes, with
 /// \f$\dot d = R^T(\dot w - \omega\times w)\f$ and
 /// \f$\ddot d = R^T(\ddot w - 2\omega\times\dot w - \alpha\times w + \omega^2 w)\f$.
-/// \param k: the frame's segment angles and joint markers.
+/// kFixedLengths: the hip marker, phantoms 0.
+/// \param k: the frame's segment angles, CoMs and joint markers.
 /// \param p: model parameters (the thigh and shank lengths are the knee_x and ankle_x origins).
+/// \param data_com: for kComs, where Winter's CoM sits in each body (com_offsets(p) for
+///        the human leg; the human leg's also for a prosthetic one, whose own CoM differs).
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres,
+                          const ComOffsets& data_com);
+
+/// \brief winter_leg_state with Winter's CoMs at the model's own (data_com = com_offsets(p)).
 LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres);
 
 /// \brief Generalized force of a load on the foot: \f$Q = J_p^T F + J_\omega^T M\f$.
@@ -53,12 +73,30 @@ LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters&
 ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters& p);
 
 /// \brief Route 2 at one instant: \f$\tau = M\ddot q + V + G - Q_{ext}\f$ from the
-/// generated inverse_dynamics, turned into [ankle, knee, hip] loads.
+/// generated inverse_dynamics, turned into [ankle, knee, hip] loads about the model's
+/// joints (the origins of foot, shank and thigh).
 ChainLoads generated_joint_loads(const LegState& x, const Load& external, const leg::Parameters& p);
 
-/// \brief Route 2 over the stride: one ChainLoads per frame.
+/// \brief The model's ankle, knee and hip: the world origins of foot, shank and thigh (m).
+std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters& p);
+
+/// \brief The same loads with each moment taken about `centre` instead of `from`:
+/// \f$M_c = M + (o - c)\times F\f$ with o = from, c = centre, F unchanged (the load on the
+/// distal segment is F at o with M, or equivalently F at c with M_c).
+/// \param from: where the loads' moments are taken now, [ankle, knee, hip] (m).
+/// \param centre: where they are wanted, e.g. Winter's markers (m).
+ChainLoads moments_about(const ChainLoads& loads, const std::array<Eigen::Vector2d, kNumSegments>& from,
+                         const std::array<Eigen::Vector2d, kNumSegments>& centre);
+
+/// \brief Route 2 over the stride: one ChainLoads per frame, moments about Winter's joint
+/// centres (the markers), as Table A.5 and route 1 take them.
+/// \param data_com: as for winter_leg_state (used by kComs only).
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres,
+                                      const ComOffsets& data_com);
+
+/// \brief run_generated with Winter's CoMs at the model's own (data_com = com_offsets(p)).
 std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p,
-                                      JointCentres centres = JointCentres::kMarkers);
+                                      JointCentres centres = JointCentres::kComs);
 
 /// \brief Parameters of a winter_leg-shaped model file (e.g. the prosthetic leg).
 /// \throw ModelError on a bad file; std::invalid_argument if its bodies or joints

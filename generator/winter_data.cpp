@@ -78,11 +78,13 @@ WinterStride load_winter(const std::filesystem::path& dir) {
     const CsvTable t = CsvTable::read(dir / fmt::format("kinematics_{}.csv", kSegmentNames[k]));
     frames_of(t, &s.frame);
     const auto cx = t.numbers("com_x_m"), cy = t.numbers("com_y_m");
+    const auto vx = t.numbers("com_vx_m_s"), vy = t.numbers("com_vy_m_s");
     const auto ax = t.numbers("com_ax_m_s2"), ay = t.numbers("com_ay_m_s2");
     const auto alpha = t.numbers("alpha_rad_s2");
     const auto theta = t.numbers("theta_deg"), omega = t.numbers("omega_rad_s");
     for (std::size_t i = 0; i < n; ++i) {
       s.kinematics[i].segment[k] = {theta[i] * M_PI / 180.0, omega[i], alpha[i]};
+      s.kinematics[i].com[k] = {{cx[i], cy[i]}, {vx[i], vy[i]}, {ax[i], ay[i]}};
       SegmentMotion& m = s.chain[i].segments[k];
       m.com = {cx[i], cy[i]};
       m.com_acc = {ax[i], ay[i]};

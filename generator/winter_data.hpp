@@ -36,10 +36,12 @@ struct AngleMotion {
   double theta = 0.0, omega = 0.0, alpha = 0.0;
 };
 
-/// \brief What route 2 reads per frame: segment angles (Table A.3) and the joint-centre
-/// markers with their tabulated derivatives (Table A.2), both [foot/ankle, leg/knee, thigh/hip].
+/// \brief What route 2 reads per frame, each [foot/ankle, leg/knee, thigh/hip]: segment
+/// angles and CoMs with their tabulated derivatives (Table A.3), and the joint-centre
+/// markers with theirs (Table A.2).
 struct FrameKinematics {
   std::array<AngleMotion, kNumSegments> segment;
+  std::array<PointMotion, kNumSegments> com;
   std::array<PointMotion, kNumSegments> joint;
 };
 
@@ -48,7 +50,7 @@ struct WinterStride {
   std::vector<int> frame;            ///< source frame numbers, 1..106
   std::vector<std::string> phase;    ///< swing, stance or stance_no_forceplate
   std::vector<ChainFrame> chain;     ///< kinematics (A.3), joint centres (A.2), GRF at COP (A.5)
-  std::vector<FrameKinematics> kinematics;  ///< angles (A.3) and joint markers (A.2), route 2
+  std::vector<FrameKinematics> kinematics;  ///< angles, CoMs (A.3), joint markers (A.2), route 2
   std::vector<ChainLoads> winter;    ///< Winter's Table A.5 loads on foot@ankle, leg@knee, thigh@hip
   std::array<SegmentParams, kNumSegments> params;  ///< from subject_parameters.csv
   double body_mass = 0.0;

@@ -28,6 +28,16 @@
 # lengths); their generalized forces are the joint reaction forces on the
 # distal part (in the parent segment's axes), whatever their q.
 #
+# How `mbgen gait --joint-centres` chooses q from Winter's data (details and
+# RMS tables in data/winter/README.md; worst RMS vs Table A.5 per joint and phase):
+#   com (default)  each body's origin placed so that its CoM (com below) follows
+#                  the Table A.3 CoM at Winter's angle; the phantoms take up the
+#                  changing marker distances; moments moved to the markers.
+#                  Equals route 1: 0.14 N m, 0.05 N.
+#   markers        hip, knee, ankle origins on the markers: the rigid segments
+#                  miss Winter's CoMs by up to 10 mm: 1.15 N m, 2.83 N.
+#   fixed          hip on its marker, phantoms at 0: 2.21 N m, 5.65 N.
+#
 # Inertia tensors: only Izz (about +z) enters the planar dynamics. Iyy = Izz
 # and Ixx = Izz / 100 make a valid 3D tensor (triangle inequality holds).
 name: winter_leg

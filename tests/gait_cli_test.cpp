@@ -95,10 +95,19 @@ TEST(GaitCli, BothRoutesWriteBothRoutesColumns) {
     for (const char* q : {"Fx", "Fy", "M"})
       for (const char* kind : {"fbd", "generated", "winter", "err_fbd", "err_generated"})
         EXPECT_TRUE(t.has_column(std::string(j) + "_" + q + "_" + kind)) << j << q << kind;
-  // summary rows for both routes
-  const std::vector<std::string> route = mbgen::CsvTable::read(out / "gait_summary.csv").text("route");
+  // summary rows for both routes; route 2 (CoM-matched by default) within the targets
+  EXPECT_NE(r.out.find("Route 2 joint centres: com"), std::string::npos) << r.out;
+  const mbgen::CsvTable summary = mbgen::CsvTable::read(out / "gait_summary.csv");
+  const std::vector<std::string> route = summary.text("route"), qty = summary.text("quantity"),
+                                 phase = summary.text("phase"), joint = summary.text("joint");
   EXPECT_NE(std::find(route.begin(), route.end(), "fbd"), route.end());
   EXPECT_NE(std::find(route.begin(), route.end(), "generated"), route.end());
+  const std::vector<double> rms = summary.numbers("rms");
+  for (std::size_t i = 0; i < rms.size(); ++i) {
+    if (route[i] != "generated" || phase[i] == "all") continue;
+    EXPECT_LE(rms[i], qty[i] == "M" ? mbgen::tol::kRoute2MomentRms : mbgen::tol::kRoute2ForceRms)
+        << joint[i] << " " << qty[i] << " " << phase[i];
+  }
   // route 2 alone has no route 1 columns
   const fs::path out2 = dir / "out2";
   ASSERT_EQ(run(dir, "gait --route generated --out '" + out2.string() + "'").code, 0);
@@ -107,11 +116,46 @@ TEST(GaitCli, BothRoutesWriteBothRoutesColumns) {
   EXPECT_FALSE(t2.has_column("hip_M_fbd"));
 }
 
+// --joint-centres picks route 2's mode and says which; a bad value is refused before any output
+TEST(GaitCli, JointCentresOptionSelectsAndReportsTheMode) {
+  const fs::path dir = scratch("centres");
+  const Outcome help = run(dir, "gait --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--joint-centres"), std::string::npos) << help.out;
+  const auto hip_m_swing = [](const fs::path& out) {
+    const mbgen::CsvTable t = mbgen::CsvTable::read(out / "gait_summary.csv");
+    const std::vector<std::string> joint = t.text("joint"), qty = t.text("quantity"), phase = t.text("phase");
+    const std::vector<double> rms = t.numbers("rms");
+    for (std::size_t i = 0; i < rms.size(); ++i)
+      if (joint[i] == "hip" && qty[i] == "M" && phase[i] == "swing") return rms[i];
+    return -1.0;
+  };
+  double com_rms = 0.0;
+  for (const char* mode : {"com", "markers", "fixed"}) {
+    const fs::path out = dir / mode;
+    const Outcome r = run(dir, std::string("gait --route generated --joint-centres ") + mode + " --out '" +
+                                   out.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string("Route 2 joint centres: ") + mode + " ("), std::string::npos) << r.out;
+    if (std::string(mode) == "com") {
+      com_rms = hip_m_swing(out);
+    } else {
+      // the modes give different loads (the rigid model on the markers misses Winter's CoMs)
+      EXPECT_NE(hip_m_swing(out), com_rms) << mode;
+    }
+  }
+  EXPECT_GE(com_rms, 0.0);
+  const Outcome bad = run(dir, "gait --joint-centres bogus --out '" + (dir / "bad").string() + "'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 TEST(GaitCli, ProstheticWritesDifferencesAndPeaks) {
   const fs::path dir = scratch("prosthetic");
   const fs::path out = dir / "out";
   const Outcome r = run(dir, "gait --prosthetic --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Route 2 joint centres: com"), std::string::npos) << r.out;
   const mbgen::CsvTable t = mbgen::CsvTable::read(out / "gait_prosthetic.csv");
   EXPECT_EQ(t.rows(), 106u);
   const std::vector<double> h = t.numbers("knee_M_human"), p = t.numbers("knee_M_prosthetic"),

@@ -1,6 +1,6 @@
 // Route 2 (generated winter_leg dynamics): exact agreement with route 1 on a motion
-// built from the model itself, hand-solvable statics, and acceptance against
-// Winter's Table A.5.
+// built from the model itself, hand-solvable statics, the moment transfer, the
+// CoM-matched coordinates, and acceptance against Winter's Table A.5.
 #include "gait_fbd.hpp"
 #include "gait_generated.hpp"
 #include "tolerances.hpp"
@@ -9,8 +9,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 namespace {
 
@@ -139,12 +141,105 @@ TEST(GaitGeneratedWinter, PhantomsPlaceJointCentresOnMarkers) {
   }
 }
 
-// Acceptance: route 2 against Winter's Table A.5, stance (28-69) and swing (1-27, 70-96).
+// The moments are moved from the model's joint (the distal body's origin) to another
+// point, here 5-15 mm off: route 1 with its joints at those points agrees to round-off,
+// so moments_about has the sign of "load on the distal segment".
+TEST(GaitGeneratedSynthetic, MomentsAboutOffsetCentresEqualRoute1) {
+  const leg::Parameters p = leg::default_parameters();
+  const std::array<Eigen::Vector2d, gait::kNumSegments> offset = {
+      Eigen::Vector2d(0.012, -0.005), Eigen::Vector2d(-0.008, 0.015), Eigen::Vector2d(0.010, 0.007)};
+  for (double t = 0.0; t < 1.1; t += 0.137) {
+    const LegState x = synthetic_state(t);
+    const auto poses = leg::body_poses(x.q, p);
+    const Eigen::Vector4d at = poses[static_cast<std::size_t>(kChainBodies[0])] * Eigen::Vector4d(0.09, -0.04, 0, 1);
+    const gait::Load external{{45.0, 520.0}, 1.5, at.head<2>()};
+    const auto origin = gait::model_joint_centres(x.q, p);
+    std::array<Eigen::Vector2d, gait::kNumSegments> centre;
+    gait::ChainFrame f = chain_frame(x, p, external);
+    for (std::size_t k = 0; k < centre.size(); ++k) {
+      EXPECT_LT((origin[k] - f.segments[k].proximal).norm(), kExactTol) << k;
+      centre[k] = origin[k] + offset[k];
+      f.segments[k].proximal = centre[k];
+    }
+    const gait::ChainLoads route2 = gait::moments_about(gait::generated_joint_loads(x, external, p), origin, centre);
+    expect_loads_near(route2, gait::chain_inverse_dynamics(segment_params(p), f), kExactTol, fmt::format("t={}", t));
+  }
+}
+
+// In the CoM-matched mode the generated kinematics reproduce Table A.3 at every frame:
+// each body's CoM position, velocity and acceleration, and its angle, rate and
+// acceleration. With another CoM in the model (data_com from the human leg, as for
+// the prosthetic), the body frames stay where the human leg's put them.
+TEST(GaitGeneratedWinter, ComModeReproducesTableA3) {
+  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const leg::Parameters p = leg::default_parameters();
+  leg::Parameters moved = p;
+  for (int b : kChainBodies) moved.com[static_cast<std::size_t>(b)][0] *= 1.2;
+  for (std::size_t i = 0; i < s.frame.size(); ++i) {
+    const gait::FrameKinematics& k = s.kinematics[i];
+    const LegState x = gait::winter_leg_state(k, p, gait::JointCentres::kComs);
+    const auto poses = leg::body_poses(x.q, p);
+    const auto c = leg::com_positions(x.q, p);
+    const auto v = leg::com_velocities(x.q, x.qd, p);
+    const auto a = leg::com_accelerations(x.q, x.qd, x.qdd, p);
+    const auto w = leg::angular_velocities(x.q, x.qd, p);
+    const auto dw = leg::angular_accelerations(x.q, x.qd, x.qdd, p);
+    for (std::size_t seg = 0; seg < gait::kNumSegments; ++seg) {
+      const auto b = static_cast<std::size_t>(kChainBodies[seg]);
+      const std::string at = fmt::format("frame {} {}", s.frame[i], gait::kSegmentNames[seg]);
+      EXPECT_LT((c[b].head<2>() - k.com[seg].p).norm(), kExactTol) << at;
+      EXPECT_LT((v[b].head<2>() - k.com[seg].v).norm(), kExactTol) << at;
+      EXPECT_LT((a[b].head<2>() - k.com[seg].a).norm(), kExactTol) << at;
+      const double phi = std::atan2(poses[b](1, 0), poses[b](0, 0));
+      EXPECT_NEAR(std::remainder(phi - (k.segment[seg].theta - M_PI), 2.0 * M_PI), 0.0, kExactTol) << at;
+      EXPECT_NEAR(w[b].z(), k.segment[seg].omega, kExactTol) << at;
+      EXPECT_NEAR(dw[b].z(), k.segment[seg].alpha, kExactTol) << at;
+    }
+    const LegState y = gait::winter_leg_state(k, moved, gait::JointCentres::kComs, gait::com_offsets(p));
+    const auto moved_poses = leg::body_poses(y.q, moved);
+    for (std::size_t b = 0; b < poses.size(); ++b) EXPECT_LT((moved_poses[b] - poses[b]).norm(), kExactTol) << i << b;
+  }
+}
+
+// With the model's CoMs on Table A.3's, route 2 has route 1's inputs (CoM and angular
+// accelerations, joints at the markers after the moment transfer): the two agree to
+// round-off at every frame of Winter's stride, for the human leg and, with the frames
+// placed by the human leg's CoMs, for a lighter shank and foot (the prosthetic's kind
+// of change: masses and inertias, CoMs kept).
+TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
+  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const leg::Parameters human = leg::default_parameters();
+  const leg::Parameters light = [&] {
+    leg::Parameters l = human;
+    for (std::size_t seg = 0; seg < 2; ++seg) {  // foot and shank
+      const auto b = static_cast<std::size_t>(kChainBodies[seg]);
+      l.mass[b] *= 0.391;
+      for (double& i : l.inertia[b]) i *= 0.391;
+    }
+    return l;
+  }();
+  for (const leg::Parameters* p : {&human, &light}) {
+    const std::vector<gait::ChainLoads> route2 =
+        gait::run_generated(s, *p, gait::JointCentres::kComs, gait::com_offsets(human));
+    for (std::size_t i = 0; i < s.frame.size(); ++i) {
+      const gait::ChainLoads route1 = gait::chain_inverse_dynamics(segment_params(*p), s.chain[i]);
+      expect_loads_near(route2[i], route1, kExactTol,
+                        fmt::format("{} frame {}", p == &human ? "human" : "light", s.frame[i]));
+    }
+  }
+}
+
+// Acceptance: route 2 against Winter's Table A.5, stance (28-69) and swing (1-27, 70-96),
+// in the CoM-matched mode (the default). The marker and fixed-length modes are printed
+// for comparison only: a rigid model on the markers cannot follow Winter's CoMs
+// (data/winter/README.md gives their numbers).
 TEST(GaitGeneratedWinter, WithinTargetsOfTableA5) {
   const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
   const leg::Parameters p = leg::default_parameters();
-  for (const auto centres : {gait::JointCentres::kMarkers, gait::JointCentres::kFixedLengths}) {
-    const bool markers = centres == gait::JointCentres::kMarkers;
+  const std::array<std::pair<gait::JointCentres, const char*>, 3> modes = {
+      {{gait::JointCentres::kComs, "com"}, {gait::JointCentres::kMarkers, "markers"},
+       {gait::JointCentres::kFixedLengths, "fixed"}}};
+  for (const auto& [centres, name] : modes) {
     const std::vector<gait::ChainLoads> loads = gait::run_generated(s, p, centres);
     for (const char* phase : {"stance", "swing"}) {
       std::vector<bool> pick(s.frame.size());
@@ -157,10 +252,9 @@ TEST(GaitGeneratedWinter, WithinTargetsOfTableA5) {
             e.push_back(q == 0 ? a.F.x() - w.F.x() : q == 1 ? a.F.y() - w.F.y() : a.M - w.M);
           }
           const gait::ErrorStats st = gait::error_stats(e, pick);
-          std::cout << fmt::format("route2 {:<12} {:<6} {:<6} {:<2} rms {:6.3f} max {:6.3f}\n",
-                                   markers ? "markers" : "fixed-length", phase, gait::kJointNames[j],
-                                   q == 0 ? "Fx" : q == 1 ? "Fy" : "M", st.rms, st.max_abs);
-          if (!markers) continue;
+          std::cout << fmt::format("route2 {:<7} {:<6} {:<6} {:<2} rms {:6.3f} max {:6.3f}\n", name, phase,
+                                   gait::kJointNames[j], q == 0 ? "Fx" : q == 1 ? "Fy" : "M", st.rms, st.max_abs);
+          if (centres != gait::JointCentres::kComs) continue;
           EXPECT_LE(st.rms, q == 2 ? mbgen::tol::kRoute2MomentRms : mbgen::tol::kRoute2ForceRms)
               << phase << " " << gait::kJointNames[j] << " " << q;
         }

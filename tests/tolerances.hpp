@@ -33,21 +33,16 @@ inline constexpr double kWinterMomentRms = 0.4;
 /// error (sign, gravity, wrong segment) gives errors of order m g >= 7.8 N.
 inline constexpr double kWinterForceRms = 0.1;
 
-/// Route 2 (generated winter_leg, joint centres on the markers) against Winter's
-/// Table A.5 moments (N m, per joint and phase). The project target is 1.0; it holds
-/// everywhere but the hip in swing (RMS 1.15). Route 2's segments are rigid: the
-/// shank CoM sits a fixed 0.1805 m below the knee, Winter's at 0.433 of the
-/// instantaneous knee-ankle marker distance (SD 0.010 m), so in swing the CoMs
-/// differ by up to 10.5 mm and their accelerations by 1.04 m/s^2 RMS, which the
-/// lever arm to the hip turns into ~1 N m. 1.2 bounds what a rigid model can reach.
-inline constexpr double kRoute2MomentRms = 1.2;
+/// Route 2 (generated winter_leg) against Winter's Table A.5 moments (N m, per joint and
+/// phase): the project target of issue 6. In the CoM-matched mode route 2 sees route 1's
+/// inputs and equals it to round-off (0.14 N m, the COP rounding); a rigid model driven
+/// by the markers instead misses Winter's CoMs by up to 10 mm (hip M in swing 1.15 N m).
+inline constexpr double kRoute2MomentRms = 1.0;
 
-/// Route 2 against Table A.5 forces (N, per joint and phase). The project target of
-/// 2.0 holds at the ankle and in stance at the knee; the knee and hip in swing reach
-/// RMS 2.8 N: shank mass 2.665 kg x the 1.04 m/s^2 CoM-acceleration difference above
-/// is 2.8 N (and the thigh's 0.37 m/s^2 in y gives 2.1 N at the hip in stance).
-/// 3.0 bounds the rigid model; a convention error would be of order m g >= 7.8 N.
-inline constexpr double kRoute2ForceRms = 3.0;
+/// Route 2 against Table A.5 forces (N, per joint and phase): the project target of
+/// issue 6. The CoM-matched mode meets it as route 1 does (under 0.1 N); the marker mode
+/// misses it by the shank mass times its CoM-acceleration error, 2.665 kg x 1.04 m/s^2.
+inline constexpr double kRoute2ForceRms = 2.0;
 
 /// Same arithmetic done in two orders (loader vs test): a few ulps of O(1) values.
 inline constexpr double kRoundoff = 1e-12;

@@ -13,10 +13,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,12 +33,33 @@ using gait::kNumSegments;
 struct GaitOptions {
   std::string data_dir = MBGEN_SOURCE_DIR "/data/winter";
   std::string route = "fbd";
+  std::string joint_centres = "com";  // route 2: com, markers or fixed
   std::string out_dir = "gait_out";
   bool prosthetic = false;        // --prosthetic given
   std::string prosthetic_model;   // its FILE (empty: the shipped one)
 };
 
 const char* const kDefaultProsthetic = MBGEN_SOURCE_DIR "/models/winter_leg_prosthetic.yaml";
+
+// --joint-centres: the option's words, the mode, and what it means (printed with the results)
+struct CentresChoice {
+  const char* word;
+  gait::JointCentres mode;
+  const char* meaning;
+};
+constexpr std::array<CentresChoice, 3> kCentres = {{
+    {"com", gait::JointCentres::kComs,
+     "body frames placed so that the model's CoMs follow Winter's Table A.3 CoMs; moments about the markers"},
+    {"markers", gait::JointCentres::kMarkers, "joint centres on the hip, knee and ankle markers"},
+    {"fixed", gait::JointCentres::kFixedLengths,
+     "hip on its marker, fixed thigh and shank lengths; moments about the markers"},
+}};
+
+const CentresChoice& centres_choice(const std::string& word) {
+  for (const CentresChoice& c : kCentres)
+    if (word == c.word) return c;
+  throw std::invalid_argument("unknown --joint-centres " + word);
+}
 
 // One way of computing the joint loads ("fbd" or "generated"); its columns and
 // summary rows follow from `name`.
@@ -254,6 +277,7 @@ void write_prosthetic(const gait::WinterStride& s, const ProstheticStudy& p, con
 }
 
 int run_gait(const GaitOptions& opt) {
+  const CentresChoice& centres = centres_choice(opt.joint_centres);
   gait::WinterStride stride;
   ProstheticStudy study;
   try {
@@ -261,8 +285,10 @@ int run_gait(const GaitOptions& opt) {
     if (opt.prosthetic) {
       study.model = opt.prosthetic_model.empty() ? kDefaultProsthetic : opt.prosthetic_model;
       const gait::leg::Parameters p = gait::load_leg_parameters(study.model);
-      study.human = gait::run_generated(stride, gait::leg::default_parameters());
-      study.prosthetic = gait::run_generated(stride, p);
+      // the body frames follow the human leg's CoMs (the data's); the prosthetic's own CoMs move with them
+      const gait::leg::Parameters human = gait::leg::default_parameters();
+      study.human = gait::run_generated(stride, human, centres.mode);
+      study.prosthetic = gait::run_generated(stride, p, centres.mode, gait::com_offsets(human));
     }
   } catch (const DataError& e) {
     std::cerr << "mbgen gait: error: " << e.what() << "\n";
@@ -278,7 +304,9 @@ int run_gait(const GaitOptions& opt) {
 
   std::vector<RouteResult> routes;
   if (opt.route != "generated") routes.push_back({"fbd", run_fbd(stride)});
-  if (opt.route != "fbd") routes.push_back({"generated", gait::run_generated(stride, gait::leg::default_parameters())});
+  if (opt.route != "fbd") {
+    routes.push_back({"generated", gait::run_generated(stride, gait::leg::default_parameters(), centres.mode)});
+  }
   const std::vector<CsvColumn> table = gait_table(stride, routes);
   const std::vector<SummaryRow> rows = summarize(stride, routes);
 
@@ -292,6 +320,9 @@ int run_gait(const GaitOptions& opt) {
   for (const PlotSpec& spec : charts(csv, out, routes)) {
     if (plot_png(spec) == PlotOutcome::kSkippedNoGnuplot) break;
     std::cerr << fmt::format("mbgen gait: wrote {}\n", spec.png.string());
+  }
+  if (opt.route != "fbd" || opt.prosthetic) {
+    std::cout << fmt::format("Route 2 joint centres: {} ({})\n", centres.word, centres.meaning);
   }
   print_summary(rows);
   if (opt.prosthetic) write_prosthetic(stride, study, out);
@@ -308,6 +339,15 @@ void add_gait_command(CLI::App& app, int& result) {
                   "fbd (route 1, free-body diagrams), generated (route 2, the generated winter_leg model: "
                   "tau = M qdd + V + G - J^T F) or both")
       ->check(CLI::IsMember({"fbd", "generated", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--joint-centres", opt->joint_centres,
+                  "how route 2 (and --prosthetic) chooses the hip and phantom knee/ankle translations: "
+                  "com (the model's CoMs follow Winter's Table A.3 CoMs, moments moved to the markers; "
+                  "so route 2 equals route 1: RMS vs Table A.5 at most 0.14 N m and 0.05 N), markers "
+                  "(joint centres on the markers; the rigid segments then miss Winter's CoMs: RMS up to "
+                  "1.15 N m and 2.83 N) or fixed (hip on its marker, fixed segment lengths: up to 2.21 N m "
+                  "and 5.65 N). With --prosthetic, com places the frames by the human leg's CoMs")
+      ->check(CLI::IsMember({"com", "markers", "fixed"}))
       ->capture_default_str();
   cmd->add_option("--out", opt->out_dir, "output folder")->capture_default_str();
   CLI::Option* prosthetic =
