@@ -30,6 +30,15 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 # Warnings are PRIVATE to each of our targets.
 add_library(mbgen_warnings INTERFACE)
 target_compile_options(mbgen_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MBGEN_WERROR}>:-Werror>)
+# GCC 12 with -march=native on an AVX-512 machine warns inside its own intrinsics headers
+# when Eigen inlines them: -W(maybe-)uninitialized on _mm256_undefined_pd (GCC bug 105593)
+# and -Warray-bounds on the masked 512-bit loads Eigen uses for 3-vectors; both fixed in
+# GCC 13. Only such builds (scripts/bench's second one) lose these three warnings.
+string(CONCAT mbgen_all_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+   AND mbgen_all_flags MATCHES "-march=native")
+  target_compile_options(mbgen_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
+endif()
 
 # mbgen_add_model() and the templates it passes to `mbgen generate`.
 include(GNUInstallDirs)

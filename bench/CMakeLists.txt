@@ -18,6 +18,10 @@ add_library(mbgen_bench_models STATIC urdf_writer.cpp mjcf_writer.cpp chain_mode
 target_link_libraries(mbgen_bench_models PUBLIC mbgen::runtime fmt::fmt PRIVATE mbgen_warnings)
 
 add_executable(make_chain_urdf make_chain_urdf.cpp)
+
+# `mbgen generate`'s work timed inside one process (the SymPy comparison).
+add_executable(generate_inprocess generate_inprocess.cpp)
+target_link_libraries(generate_inprocess PRIVATE mbgen::core mbgen_warnings)
 target_link_libraries(make_chain_urdf PRIVATE mbgen_bench_models mbgen_warnings)
 
 # Planar chains: URDF from make_chain_urdf, headers from the freshly built `mbgen generate`.
@@ -44,6 +48,7 @@ foreach(n IN LISTS MBGEN_BENCH_CHAINS)
 endforeach()
 add_custom_target(bench_chain_headers DEPENDS ${chain_headers})
 
+string(CONCAT bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 # Generated code against KDL, MuJoCo (and the numeric RNEA once it exists).
 add_executable(peers_bench peers_bench.cpp kdl_peer.cpp mujoco_peer.cpp)
 add_dependencies(peers_bench bench_chain_headers)
@@ -51,13 +56,13 @@ target_include_directories(peers_bench PRIVATE ${chain_gen_dir})
 target_include_directories(peers_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
 target_compile_definitions(peers_bench PRIVATE
   MBGEN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBGEN_BENCH_CHAIN_DIR="${chain_dir}")
-# GCC 12's own AVX-512 intrinsics (_mm256_undefined_pd, inlined through Eigen's
-# predux when -march=native enables AVX-512) trip -W(maybe-)uninitialized inside
-# <avx512fintrin.h>: GCC bug 105593, fixed in GCC 13. Only that build loses the warning.
-string(CONCAT bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
-   AND bench_flags MATCHES "-march=native")
-  target_compile_options(peers_bench PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+# Debian builds liborocos-kdl for baseline x86-64, where Eigen aligns heap blocks to 16 bytes
+# and frees them with free(); with -march=native (AVX) Eigen's inline code in KDL's headers
+# uses 32/64-byte hand-aligned blocks instead. Objects holding KDL's Eigen members must be
+# built, copied and freed by code compiled like the library, so the KDL glue is compiled
+# for baseline x86-64 (it only copies vectors; the timed work is in the prebuilt library).
+if(bench_flags MATCHES "-march=native" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(kdl_peer.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 endif()
 target_link_libraries(peers_bench PRIVATE mbgen::core mbgen::generated mbgen_bench_models
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)

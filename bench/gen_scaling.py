@@ -2,6 +2,7 @@
 """gen_scaling.py: generator scaling of `mbgen generate` and compile time of its output.
 
   gen_scaling.py --mbgen BUILD/mbgen --make-chain BUILD/bench/make_chain_urdf
+                 --inprocess BUILD/bench/generate_inprocess
                  --source SRC --work DIR --out RESULTS.json [--reps 3]
 
 For each model (planar chains N = 2..128, random 3D trees from
@@ -9,7 +10,9 @@ For each model (planar chains N = 2..128, random 3D trees from
 `mbgen generate` REPS times, each as its own child process, and records wall time,
 user + system CPU time and peak resident memory (ru_maxrss of that child, from
 os.wait4), and the emitted operation counts parsed from the banner's
-"Operation counts" lines. It then times `g++ -O2 -c` of a tiny translation unit that
+"Operation counts" lines. For the planar chains it also times the same work inside one
+process (bench/generate_inprocess.cpp: load, derive, CSE, emit in memory; no process start,
+library loading or file writes), which is what the SymPy comparison uses. It then times `g++ -O2 -c` of a tiny translation unit that
 instantiates the four functions of chinup14 (and of chain32) with double.
 """
 import argparse
@@ -25,6 +28,8 @@ import time
 RANDOM_URDF = "/work/shared/tools/random-urdf.py"
 CHAINS = [2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 32, 64, 128]
 TREES = [4, 8, 16, 32, 64]
+INPROCESS_MAX = 32  # chains timed in-process too (for the SymPy table)
+INPROCESS_REPS = 7
 OPS = re.compile(r"^//\s+(\w+): (\d+) add, (\d+) mul, (\d+) div, (\d+) trig, (\d+) sqrt$")
 
 
@@ -92,6 +97,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--mbgen", required=True)
     ap.add_argument("--make-chain", required=True)
+    ap.add_argument("--inprocess", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--out", required=True)
@@ -103,7 +109,15 @@ def main():
     for n in CHAINS:
         urdf = os.path.join(args.work, "chain%d.urdf" % n)
         subprocess.run([args.make_chain, str(n), urdf], check=True)
-        rows.append(measure(args, "planar chain", "chain%d" % n, urdf, n))
+        row = measure(args, "planar chain", "chain%d" % n, urdf, n)
+        if n <= INPROCESS_MAX:
+            out = subprocess.run([args.inprocess, urdf, str(INPROCESS_REPS)], check=True, capture_output=True, text=True)
+            timing = json.loads(out.stdout)
+            row["inprocess_s"], row["inprocess_cpu_s"] = timing["seconds"], timing["cpu_seconds"]
+            print("gen_scaling: %-14s %3d dof  %.4f s in-process (%.4f s CPU)" % (
+                row["name"], n, statistics.median(row["inprocess_s"]), statistics.median(row["inprocess_cpu_s"])),
+                file=sys.stderr)
+        rows.append(row)
     for n in TREES:
         urdf = os.path.join(args.work, "tree%d.urdf" % n)
         subprocess.run([sys.executable, RANDOM_URDF, "--seed", str(n), "--dof", str(n), "--branches", str(n // 4),

@@ -24,6 +24,8 @@ KDL::Segment segment(const Model& model, const Joint& j) {
 
 }  // namespace
 
+KdlPeer::~KdlPeer() = default;
+
 KdlPeer::KdlPeer(const Model& model) : tree_(model.bodies[0].name) {
   const auto n = static_cast<unsigned>(model.dof());
   const KDL::Vector g = vec(model.gravity);
@@ -69,12 +71,12 @@ void KdlPeer::load(KDL::JntArray& to, const Eigen::VectorXd& from) const {
   for (std::size_t k = 0; k < index_.size(); ++k) to(index_[k]) = from[static_cast<Eigen::Index>(k)];
 }
 
-const Eigen::VectorXd& KdlPeer::store(const KDL::JntArray& from) {
+VectorView KdlPeer::store(const KDL::JntArray& from) {
   for (std::size_t k = 0; k < index_.size(); ++k) result_[static_cast<Eigen::Index>(k)] = from(index_[k]);
-  return result_;
+  return VectorView(result_.data(), result_.size());
 }
 
-const Eigen::VectorXd& KdlPeer::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+VectorView KdlPeer::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                  const Eigen::VectorXd& qdd) {
   load(q_, q);
   load(qd_, qd);
@@ -85,17 +87,17 @@ const Eigen::VectorXd& KdlPeer::inverse_dynamics(const Eigen::VectorXd& q, const
   return store(out_);
 }
 
-const Eigen::MatrixXd& KdlPeer::mass_matrix(const Eigen::VectorXd& q) {
+MatrixView KdlPeer::mass_matrix(const Eigen::VectorXd& q) {
   if (!is_chain_) throw std::logic_error("KDL has no mass matrix solver for trees");
   load(q_, q);
   if (chain_dyn_->JntToMass(q_, kdl_m_) < 0) throw std::runtime_error("KDL JntToMass failed");
   for (std::size_t r = 0; r < index_.size(); ++r)
     for (std::size_t c = 0; c < index_.size(); ++c)
       m_(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = kdl_m_(index_[r], index_[c]);
-  return m_;
+  return MatrixView(m_.data(), m_.rows(), m_.cols());
 }
 
-const Eigen::MatrixXd& KdlPeer::mass_matrix_by_columns(const Eigen::VectorXd& q) {
+MatrixView KdlPeer::mass_matrix_by_columns(const Eigen::VectorXd& q) {
   if (is_chain_) throw std::logic_error("use mass_matrix (ChainDynParam) on a chain");
   load(q_, q);
   for (std::size_t c = 0; c < index_.size(); ++c) {
@@ -105,10 +107,10 @@ const Eigen::MatrixXd& KdlPeer::mass_matrix_by_columns(const Eigen::VectorXd& q)
       throw std::runtime_error("KDL inverse dynamics failed");
     m_.col(static_cast<Eigen::Index>(c)) = store(out_);
   }
-  return m_;
+  return MatrixView(m_.data(), m_.rows(), m_.cols());
 }
 
-const Eigen::VectorXd& KdlPeer::coriolis(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+VectorView KdlPeer::coriolis(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   if (!is_chain_) throw std::logic_error("KDL ChainDynParam needs a chain");
   load(q_, q);
   load(qd_, qd);
@@ -116,14 +118,14 @@ const Eigen::VectorXd& KdlPeer::coriolis(const Eigen::VectorXd& q, const Eigen::
   return store(out_);
 }
 
-const Eigen::VectorXd& KdlPeer::gravity(const Eigen::VectorXd& q) {
+VectorView KdlPeer::gravity(const Eigen::VectorXd& q) {
   if (!is_chain_) throw std::logic_error("KDL ChainDynParam needs a chain");
   load(q_, q);
   if (chain_dyn_->JntToGravity(q_, out_) < 0) throw std::runtime_error("KDL JntToGravity failed");
   return store(out_);
 }
 
-const Eigen::VectorXd& KdlPeer::forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+VectorView KdlPeer::forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                  const Eigen::VectorXd& tau) {
   if (!is_chain_) throw std::logic_error("KDL forward dynamics needs a chain");
   load(q_, q);

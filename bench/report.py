@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """report.py: bench/results/*.json -> bench/RESULTS.md (ratio tables, scaling, targets).
 
-  report.py --results bench/results --out bench/RESULTS.md
+  report.py --results bench/results --out bench/RESULTS.md [--readme README.md]
+
+With --readme, the block between the README's "<!-- bench-summary:begin -->" and
+"<!-- bench-summary:end -->" lines is replaced by the chinup14 speed-up table.
 
 Times are Google Benchmark's per-iteration CPU time (the thread's own CPU clock, so
 less disturbed than wall time when other builds share the cores); every cell is the
@@ -108,6 +111,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--results", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--readme")
     args = ap.parse_args()
     r = args.results
     out = ["# mbgen benchmarks", "", "Written by `scripts/bench` (bench/report.py); do not edit by hand.", ""]
@@ -134,6 +138,38 @@ def main():
     scaling(out, r)
     targets(out, r, variants)
     open(args.out, "w").write("\n".join(out) + "\n")
+    if args.readme:
+        readme_summary(args.readme, variants)
+
+
+def readme_summary(path, variants):
+    """The chinup14 speed-ups (peer time / mbgen time) into the README's marked block."""
+    begin, end = "<!-- bench-summary:begin -->", "<!-- bench-summary:end -->"
+    text = open(path).read()
+    if begin not in text or end not in text:
+        raise SystemExit("report.py: %s has no %s ... %s block" % (path, begin, end))
+    rows = ["", "| chinup14, build | quantity | mbgen ns | vs KDL | vs MuJoCo (full pipeline) | vs mbgen numeric RNEA/CRBA |",
+            "|---|---|---|---|---|---|"]
+    for v, (_, t, _, _) in variants.items():
+        for q in ("ID", "M", "FD"):
+            mine = t.get("%s/chinup14/mbgen" % q)
+            if not mine:
+                continue
+            def speedup(peer):
+                other = t.get("%s/chinup14/%s" % (q, peer))
+                return "%.1fx" % (other[0] / mine[0]) if other else "n/a"
+            kdl = speedup("kdl")
+            if kdl == "n/a" and ("%s/chinup14/kdl_id_columns" % q) in t:
+                kdl = speedup("kdl_id_columns") + " (n KDL ID calls)"
+            rows.append("| %s | %s | %s | %s | %s | %s |" % (v, q, ns(mine[0]), kdl, speedup("mujoco"), speedup("rnea")))
+    rows.append("")
+    rows.append("Speed-up = peer time / mbgen time, medians of CPU time in one run of `scripts/bench`; every peer's "
+                "result is cross-checked against mbgen's first. Details, all models, noise and generator scaling: "
+                "`bench/RESULTS.md`.")
+    rows.append("")
+    a = text.index(begin) + len(begin)
+    b = text.index(end)
+    open(path, "w").write(text[:a] + "\n".join(rows) + text[b:])
 
 
 def scaling(out, r):
@@ -156,17 +192,37 @@ def scaling(out, r):
         out.append("| %s.hpp | `g++ %s` (%s) | %.2f | %.0f |" % (c["model"], c["flags"], c["compiler"],
                                                                    statistics.median(c["wall_s"]), max(c["maxrss_kib"]) / 1024))
     s = json.load(open(os.path.join(r, "sympy_kane.json")))
-    gen = {row["dof"]: statistics.median(row["wall_s"]) for row in g["generate"] if row["kind"] == "planar chain"}
+    chains = [row for row in g["generate"] if row["kind"] == "planar chain"]
+    gen = {row["dof"]: statistics.median(row["wall_s"]) for row in chains}
+    ip_wall = {row["dof"]: statistics.median(row["inprocess_s"]) for row in chains if "inprocess_s" in row}
+    ip_cpu = {row["dof"]: statistics.median(row["inprocess_cpu_s"]) for row in chains if "inprocess_cpu_s" in row}
     version = next((x["sympy"] for x in s if x.get("sympy")), "?")
     out.append("\n### SymPy %s KanesMethod on the same planar chains (derivation only, no code generation)\n" % version)
-    out.append("| N | SymPy s | mbgen generate s (derive + CSE + emit) | ratio mbgen/SymPy | speed-up |")
-    out.append("|---|---|---|---|---|")
+    out.append("Both sides are timed inside their process: SymPy after `import sympy` (frames, points, bodies, "
+               "`kanes_equations`, one run), mbgen's `generate_headers` after start-up (load the URDF, derive M, V, G, "
+               "ID, Kane's a, b, c, f and the kinematics, CSE, emit every header in memory; "
+               "bench/generate_inprocess.cpp, median of 7). The speed-up is on process CPU time, as the peer tables "
+               "use CPU time (the cores are shared); wall-time speed-ups and the whole `mbgen generate` process "
+               "(start-up, shared libraries, file writes; wall) are shown for reference.\n")
+    out.append("| N | SymPy CPU s | SymPy wall s | mbgen in-process CPU s | mbgen in-process wall s | speed-up (CPU) | "
+               "speed-up (wall) | whole `mbgen generate` process wall s |")
+    out.append("|---|---|---|---|---|---|---|---|")
     for x in s:
+        n = x["n"]
+        cells = [str(n)]
         if x["seconds"] is None:
-            out.append("| %d | > %g (stopped) | %s | | |" % (x["n"], x["timeout"], "%.3f" % gen[x["n"]] if x["n"] in gen else "?"))
-        elif x["n"] in gen:
-            out.append("| %d | %.2f | %.3f | %.4f | %.0fx |" % (x["n"], x["seconds"], gen[x["n"]], gen[x["n"]] / x["seconds"],
-                                                              x["seconds"] / gen[x["n"]]))
+            cells += ["> %g (stopped)" % x["timeout"], "", f4(ip_cpu.get(n)), f4(ip_wall.get(n)), "", ""]
+        else:
+            sc = x.get("cpu_seconds")
+            cells += ["%.2f" % sc if sc else "?", "%.2f" % x["seconds"], f4(ip_cpu.get(n)), f4(ip_wall.get(n)),
+                      "%.0fx" % (sc / ip_cpu[n]) if sc and n in ip_cpu else "",
+                      "%.0fx" % (x["seconds"] / ip_wall[n]) if n in ip_wall else ""]
+        cells.append("%.3f" % gen[n] if n in gen else "?")
+        out.append("| " + " | ".join(cells) + " |")
+
+
+def f4(v):
+    return "%.4f" % v if v is not None else "?"
 
 
 def targets(out, r, variants):
@@ -211,11 +267,15 @@ def targets(out, r, variants):
     et = fit_exponent([c["dof"] for c in trees], [statistics.median(c["wall_s"]) for c in trees])
     out.append("| generation growth <= quadratic | log-log slope of wall time: chains n = 16..128: %.2f; 3D trees n = 16..64: %.2f | %s |" % (
         e, et, "yes" if max(e, et) <= 2.0 else "**no**"))
-    gen = {c["dof"]: statistics.median(c["wall_s"]) for c in chains}
-    sy = [(x["n"], x["seconds"] / gen[x["n"]]) for x in s if x["seconds"] and x["n"] >= 6 and x["n"] in gen]
+    ip_cpu = {c["dof"]: statistics.median(c["inprocess_cpu_s"]) for c in chains if "inprocess_cpu_s" in c}
+    ip_wall = {c["dof"]: statistics.median(c["inprocess_s"]) for c in chains if "inprocess_s" in c}
+    sy = [(x["n"], x["cpu_seconds"] / ip_cpu[x["n"]]) for x in s
+          if x["seconds"] and x.get("cpu_seconds") and x["n"] >= 6 and x["n"] in ip_cpu]
+    sw = [(x["n"], x["seconds"] / ip_wall[x["n"]]) for x in s if x["seconds"] and x["n"] >= 6 and x["n"] in ip_wall]
     if sy:
-        out.append("| >= 100x faster than SymPy for N >= 6 | %s | %s |" % (
-            ", ".join("N=%d: %.0fx" % p for p in sy), "yes" if min(p[1] for p in sy) >= 100 else "**no**"))
+        out.append("| >= 100x faster than SymPy for N >= 6 (in-process CPU time, both sides) | %s (wall: %s) | %s |" % (
+            ", ".join("N=%d: %.0fx" % p for p in sy), ", ".join("N=%d: %.0fx" % p for p in sw),
+            "yes" if min(p[1] for p in sy) >= 100 else "**no**"))
     comp = statistics.median(g["compile"][0]["wall_s"])
     out.append("| chinup14 header compiles <= 10 s at -O2 | %.2f s | %s |" % (comp, "yes" if comp <= 10 else "**no**"))
 

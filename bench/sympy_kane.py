@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """sympy_kane.py: time SymPy's KanesMethod on the planar chains of the benchmarks.
 
-  sympy_kane.py N              one chain: prints {"n": N, "seconds": T, "sympy": VERSION}
+  sympy_kane.py N              one chain: prints {"n": N, "seconds": WALL, "cpu_seconds": CPU,
+                               "sympy": VERSION}
   sympy_kane.py --sweep OUT.json [--limit SECONDS] [--max N]
                                N = 2, 3, 4, 6, 8, 10, 12, 16, ... each in a fresh process,
                                stopping after the first N that exceeds the limit (default 60 s)
@@ -56,9 +57,10 @@ def kane_chain(n):
 def one(n):
     import sympy
     import sympy.physics.mechanics  # noqa: F401  (import time is not derivation time)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     kane_chain(n)
-    print(json.dumps({"n": n, "seconds": time.perf_counter() - start, "sympy": sympy.__version__}))
+    print(json.dumps({"n": n, "seconds": time.perf_counter() - start, "cpu_seconds": time.process_time() - cpu,
+                      "sympy": sympy.__version__}))
 
 
 def sweep(out, limit, max_n):
@@ -69,7 +71,8 @@ def sweep(out, limit, max_n):
             r = subprocess.run([sys.executable, __file__, str(n)], capture_output=True, text=True,
                                timeout=limit, check=True)
             rows.append(json.loads(r.stdout))
-            print("sympy KanesMethod N=%d: %.3f s" % (n, rows[-1]["seconds"]), file=sys.stderr)
+            print("sympy KanesMethod N=%d: %.3f s wall, %.3f s CPU" % (n, rows[-1]["seconds"], rows[-1]["cpu_seconds"]),
+                  file=sys.stderr)
         except subprocess.TimeoutExpired:
             rows.append({"n": n, "seconds": None, "timeout": limit})
             print("sympy KanesMethod N=%d: over %g s, stopping" % (n, limit), file=sys.stderr)

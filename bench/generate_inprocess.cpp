@@ -1,0 +1,76 @@
+// In-process timing of `mbgen generate`'s work for the planar chains of the
+// SymPy comparison: load the URDF, derive, CSE and emit every header in memory
+// (no process start, no shared-library loading, no file writes). SymPy's side
+// (bench/sympy_kane.py) is timed the same way, inside its process after the
+// imports, so the two columns compare equal overheads.
+//   generate_inprocess URDF [REPS]
+// prints one JSON object: {"model": STEM, "dof": n, "bytes": emitted, "seconds": [wall...],
+// "cpu_seconds": [process CPU time...]}
+// (STEM is the file stem, which the chains' names keep JSON-safe)
+#include "generate.hpp"
+#include "model_io.hpp"
+#include "templates.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string json_list(const std::vector<double>& v) {
+  std::string s;
+  for (const double x : v) s += fmt::format("{}{:.6f}", s.empty() ? "" : ", ", x);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || argc > 3) {
+    std::fprintf(stderr, "usage: generate_inprocess URDF [REPS]\n");
+    return 2;
+  }
+  try {
+    const std::filesystem::path path(argv[1]);
+    const int reps = argc == 3 ? std::stoi(argv[2]) : 5;
+    if (reps < 1) throw std::invalid_argument("REPS must be >= 1");
+    std::vector<double> seconds, cpu_seconds;
+    int dof = 0;
+    std::size_t bytes = 0;
+    for (int r = 0; r < reps; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = process_cpu_seconds();
+      const mbgen::Model model = mbgen::load_model(path.string());
+      mbgen::GenerateOptions g;
+      g.name = path.stem().string();
+      g.template_dir = mbgen::default_template_dir();
+      g.model_file_name = path.filename().string();
+      g.model_text = mbgen::read_text_file(path);
+      g.option_summary = "default subject, params numeric";
+      const std::vector<mbgen::GeneratedFile> files = mbgen::generate_headers(model, g);
+      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      cpu_seconds.push_back(process_cpu_seconds() - cpu_start);
+      dof = static_cast<int>(model.coordinates.size());
+      bytes = 0;
+      for (const mbgen::GeneratedFile& f : files) bytes += f.content.size();
+    }
+    fmt::print("{{\"model\": \"{}\", \"dof\": {}, \"bytes\": {}, \"seconds\": [{}], \"cpu_seconds\": [{}]}}\n",
+               path.stem().string(), dof, bytes, json_list(seconds), json_list(cpu_seconds));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "generate_inprocess: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
