@@ -9,6 +9,12 @@ add_library(mbgen_core STATIC ${MBGEN_CORE_SOURCES})
 add_library(mbgen::core ALIAS mbgen_core)
 target_include_directories(mbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mbgen_core PUBLIC cxx_std_17)
+# The generator computes model parameters (anthropometric scaling, inertia
+# shifts) in double before they become exact constants, so the emitted headers
+# are byte-identical only if that arithmetic rounds the same everywhere: no
+# fused multiply-add contraction (GCC contracts by default wherever the target
+# has FMA, e.g. -march=native or aarch64).
+target_compile_options(mbgen_core PRIVATE -ffp-contract=off)
 target_compile_definitions(mbgen_core PRIVATE
   MBGEN_VERSION="${PROJECT_VERSION}"
   MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

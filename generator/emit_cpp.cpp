@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -43,16 +42,45 @@ struct Printed {
   Prec prec;
 };
 
-// Nodes are identified by address; the ex is kept alive so operands that
+enum class Kind { kNumeric, kSymbol, kAdd, kMul, kPower, kFunction };
+
+// What the emitter knows of one node: its kind and canonical key, the key's
+// interned id (equal keys, equal ids) and the ex, kept alive so that operands
 // GiNaC builds on the fly are not freed and their addresses reused.
-template <class T>
-using NodeMap = std::unordered_map<const GiNaC::basic*, std::pair<ex, T>>;
+struct NodeInfo {
+  ex keep;
+  Kind kind;
+  std::string key;
+  int id;
+};
 
 const GiNaC::basic* node(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 
+Kind kind_of(const ex& e) {
+  if (is_a<GiNaC::numeric>(e)) return Kind::kNumeric;
+  if (is_a<GiNaC::symbol>(e)) return Kind::kSymbol;
+  if (is_a<GiNaC::add>(e)) return Kind::kAdd;
+  if (is_a<GiNaC::mul>(e)) return Kind::kMul;
+  if (is_a<GiNaC::power>(e)) return Kind::kPower;
+  if (is_a<GiNaC::function>(e)) return Kind::kFunction;
+  throw std::invalid_argument("emit: unsupported expression node");
+}
+
+}  // namespace
+
+struct EmitCache::Nodes {
+  std::unordered_map<const GiNaC::basic*, NodeInfo> by_node;
+  std::unordered_map<std::string, int> ids;  // interned keys
+};
+
+EmitCache::EmitCache() : nodes(std::make_unique<Nodes>()) {}
+EmitCache::~EmitCache() = default;
+
+namespace {
+
 class Emitter {
  public:
-  explicit Emitter(const Program& program) : program_(program) {}
+  Emitter(const Program& program, EmitCache::Nodes& nodes) : program_(program), nodes_(nodes) {}
 
   EmittedBody run(const std::vector<Output>& outputs) {
     // which temporaries the outputs need, in program (= dependency) order
@@ -90,33 +118,40 @@ class Emitter {
     for (const ex& op : e) mark(op, needed);
   }
 
-  static bool composite(const ex& e) {
-    return is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e);
-  }
+  static bool composite(Kind k) { return k != Kind::kNumeric && k != Kind::kSymbol; }
 
   // Canonical key: a print of the node with temporaries named by program index
   // and operands sorted, independent of GiNaC's internal order.
-  const std::string& key(const ex& e) {
-    auto hit = keys_.find(node(e));
-    if (hit != keys_.end()) return hit->second.second;
+  const NodeInfo& info(const ex& e) {
+    auto hit = nodes_.by_node.find(node(e));
+    if (hit != nodes_.by_node.end()) return hit->second;
+    const Kind kind = kind_of(e);
     std::string k;
-    if (is_a<GiNaC::numeric>(e)) {
+    if (kind == Kind::kNumeric) {
       k = ex_to_string(e);
-    } else if (is_a<GiNaC::symbol>(e)) {
+    } else if (kind == Kind::kSymbol) {
       const int i = program_.index_of(e);
       k = i >= 0 ? fmt::format("#{}", i) : GiNaC::ex_to<GiNaC::symbol>(e).get_name();
     } else {
-      std::vector<std::string> parts;
-      for (const ex& op : e) parts.push_back(key(op));
-      if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) std::sort(parts.begin(), parts.end());
-      const char* tag = is_a<GiNaC::add>(e) ? "+" : is_a<GiNaC::mul>(e) ? "*" : is_a<GiNaC::power>(e) ? "^" : nullptr;
-      std::string head = tag ? tag : GiNaC::ex_to<GiNaC::function>(e).get_name();
-      k = head + "(";
-      for (std::size_t i = 0; i < parts.size(); ++i) k += (i ? "," : "") + parts[i];
+      std::vector<const std::string*> parts;
+      parts.reserve(e.nops());
+      for (const ex& op : e) parts.push_back(&info(op).key);
+      if (kind == Kind::kAdd || kind == Kind::kMul)
+        std::sort(parts.begin(), parts.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
+      k = kind == Kind::kAdd ? "+" : kind == Kind::kMul ? "*" : kind == Kind::kPower ? "^"
+                                                                 : GiNaC::ex_to<GiNaC::function>(e).get_name();
+      k += "(";
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (i) k += ",";
+        k += *parts[i];
+      }
       k += ")";
     }
-    return keys_.emplace(node(e), std::make_pair(e, std::move(k))).first->second.second;
+    const int id = nodes_.ids.emplace(k, static_cast<int>(nodes_.ids.size())).first->second;
+    return nodes_.by_node.emplace(node(e), NodeInfo{e, kind, std::move(k), id}).first->second;
   }
+
+  const std::string& key(const ex& e) { return info(e).key; }
 
   static std::string ex_to_string(const ex& e) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
@@ -124,27 +159,32 @@ class Emitter {
   }
 
   void count(const ex& e) {
-    if (!composite(e)) return;
-    const std::string& k = key(e);
-    if (++occurrences_[k] > 1) return;  // children already counted once
+    const NodeInfo& n = info(e);
+    if (!composite(n.kind)) return;
+    if (++occurrences(n.id) > 1) return;  // children already counted once
     for (const ex& op : e) count(op);
   }
 
+  int& occurrences(int id) {
+    if (static_cast<std::size_t>(id) >= occurrences_.size()) occurrences_.resize(nodes_.ids.size() + 1024, 0);
+    return occurrences_[static_cast<std::size_t>(id)];
+  }
+
   Printed print(const ex& e) {
-    if (is_a<GiNaC::numeric>(e)) {
+    const NodeInfo& n = info(e);
+    if (n.kind == Kind::kNumeric) {
       const double v = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
       std::string text = "S(" + format_double(v) + ")";
       return {text, Prec::kAtom};
     }
-    if (is_a<GiNaC::symbol>(e)) return print_symbol(e);
-    const std::string& k = key(e);
-    auto shared = shared_names_.find(k);
+    if (n.kind == Kind::kSymbol) return print_symbol(e);
+    auto shared = shared_names_.find(n.id);
     if (shared != shared_names_.end()) return {shared->second, Prec::kAtom};
-    Printed p = print_composite(e);
-    if (occurrences_[k] > 1) {
+    Printed p = print_composite(e, n.kind);
+    if (occurrences(n.id) > 1) {
       const std::string name = fmt::format("t{}", next_temp_++);
       body_.code += fmt::format("  const S {} = {};\n", name, p.text);
-      shared_names_.emplace(k, name);
+      shared_names_.emplace(n.id, name);
       return {name, Prec::kAtom};
     }
     return p;
@@ -169,15 +209,20 @@ class Emitter {
 
   // operands sorted by canonical key: the output order is fixed by content
   std::vector<ex> sorted_operands(const ex& e) {
-    std::vector<ex> ops(e.begin(), e.end());
-    std::sort(ops.begin(), ops.end(), [this](const ex& a, const ex& b) { return key(a) < key(b); });
+    std::vector<std::pair<const std::string*, ex>> keyed;
+    keyed.reserve(e.nops());
+    for (const ex& op : e) keyed.emplace_back(&key(op), op);
+    std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return *a.first < *b.first; });
+    std::vector<ex> ops;
+    ops.reserve(keyed.size());
+    for (auto& k : keyed) ops.push_back(std::move(k.second));
     return ops;
   }
 
-  Printed print_composite(const ex& e) {
-    if (is_a<GiNaC::add>(e)) return print_add(e);
-    if (is_a<GiNaC::mul>(e)) return print_mul(e);
-    if (is_a<GiNaC::power>(e)) return print_power(e);
+  Printed print_composite(const ex& e, Kind kind) {
+    if (kind == Kind::kAdd) return print_add(e);
+    if (kind == Kind::kMul) return print_mul(e);
+    if (kind == Kind::kPower) return print_power(e);
     const std::string fname = GiNaC::ex_to<GiNaC::function>(e).get_name();
     if (fname != "sin" && fname != "cos") throw std::invalid_argument("emit: unsupported function " + fname);
     ++body_.ops.trig;
@@ -262,19 +307,21 @@ class Emitter {
   }
 
   const Program& program_;
+  EmitCache::Nodes& nodes_;
   EmittedBody body_;
   int next_temp_ = 0;
-  NodeMap<std::string> keys_;
-  std::map<std::string, int> occurrences_;
-  std::map<std::string, std::string> shared_names_;
+  std::vector<int> occurrences_;                        // by interned key id, this function only
+  std::unordered_map<int, std::string> shared_names_;  // by interned key id
   GiNaC::exhashmap<std::string> temp_names_;
   std::set<std::string> inputs_;
 };
 
 }  // namespace
 
-EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs) {
-  return Emitter(program).run(outputs);
+EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, EmitCache* cache) {
+  if (cache) return Emitter(program, *cache->nodes).run(outputs);
+  EmitCache local;
+  return Emitter(program, *local.nodes).run(outputs);
 }
 
 }  // namespace mbgen

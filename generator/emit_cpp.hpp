@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,27 @@ struct EmittedBody {
   std::vector<std::string> inputs_used;
 };
 
+/// The canonical keys of a program's expression nodes, computed once and shared
+/// by every emit_body call on the same program (a key depends only on the node
+/// and on the numbering of the program's temporaries, which appending keeps).
+/// Use one cache per Program; it keeps the nodes it has seen alive.
+class EmitCache {
+ public:
+  EmitCache();
+  ~EmitCache();
+  EmitCache(const EmitCache&) = delete;
+  EmitCache& operator=(const EmitCache&) = delete;
+  struct Nodes;
+  std::unique_ptr<Nodes> nodes;
+};
+
 /// Emits the statements computing `outputs` from the temporaries of `program`
 /// they depend on. Temporaries are `const S tN`, numbered in emission order;
 /// sin/cos temporaries keep their names (s3, c3). Inputs are the program's
 /// free symbols, printed by name (q[k], qd[k], qdd[k]; parameters p.* as S(p.*)).
-EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs);
+/// `cache`, if given, must have been used with this program only; the output is
+/// the same with or without it.
+EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, EmitCache* cache = nullptr);
 
 /// A double as a C++ literal that reads back to the same value and always has
 /// a '.' or an exponent ("2.0", "0.1", "1e-05").

@@ -102,11 +102,11 @@ std::string element_lvalue(const FunctionSpec& spec, std::size_t i) {
 }
 
 EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, ParamMode mode,
-                              const std::map<std::string, std::string>& tpl) {
+                              const std::map<std::string, std::string>& tpl, EmitCache& cache) {
   std::vector<Output> outputs;
   for (std::size_t i = 0; i < spec.values.size(); ++i)
     if (!spec.values[i].is_zero()) outputs.push_back({element_lvalue(spec, i), spec.values[i]});
-  const EmittedBody body = emit_body(program, outputs);
+  const EmittedBody body = emit_body(program, outputs, &cache);
 
   std::vector<std::string> inputs = spec.inputs;
   if (mode == ParamMode::kSymbolic) inputs.emplace_back("p");
@@ -283,10 +283,11 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
 
   std::vector<EmittedFunction> functions;
+  EmitCache cache;  // the functions share most of the program's nodes
   for (const FunctionSpec& spec : specs) {
     check_interrupt();
     progress("emitting " + spec.name);
-    functions.push_back(emit_function(program, spec, options.mode, tpl));
+    functions.push_back(emit_function(program, spec, options.mode, tpl, cache));
   }
 
   auto banner = [&](const std::vector<const EmittedFunction*>& fs) {
