@@ -1,12 +1,14 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
-#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>])
+#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
 # ${CMAKE_CURRENT_BINARY_DIR}/mbgen_models/<target>/). Link <target> and
 # `#include "<id>.hpp"`. The headers are regenerated whenever the model file,
-# a template or the mbgen executable changes. <id> defaults to the model
-# file's stem; the other options are those of `mbgen generate`.
+# a template, the constraints file or the mbgen executable changes. <id>
+# defaults to the model file's stem; the other options are those of
+# `mbgen generate` (CONSTRAINTS is --constraints: <id>/constraints.hpp with
+# the constraint terms of that file, models/constraints.md).
 #
 # Needs the executable target mbgen::mbgen (the build tree's `mbgen`, or the
 # one imported by find_package(mbgen)) and the global property
@@ -14,7 +16,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MODEL;NAME;PARAMS;SUBJECT" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -58,6 +60,14 @@ function(mbgen_add_model target)
     endif()
     list(APPEND options --gravity ${arg_GRAVITY})
   endif()
+  set(constraints)
+  if(arg_CONSTRAINTS)
+    get_filename_component(constraints "${arg_CONSTRAINTS}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(NOT EXISTS "${constraints}")
+      message(FATAL_ERROR "mbgen_add_model(${target}): constraints file '${constraints}' not found")
+    endif()
+    list(APPEND options --constraints ${constraints})
+  endif()
 
   # The umbrella header stands for the whole set: mbgen rewrites every file of
   # the model in one run, and the set of quantity headers is the generator's
@@ -69,7 +79,7 @@ function(mbgen_add_model target)
     OUTPUT "${umbrella}"
     COMMAND ${CMAKE_COMMAND} -E rm -rf "${out_dir}/${id}"
     COMMAND mbgen::mbgen generate "${model}" --out "${out_dir}" ${options}
-    DEPENDS "${model}" ${template_files} mbgen::mbgen
+    DEPENDS "${model}" ${constraints} ${template_files} mbgen::mbgen
     COMMENT "mbgen: generating ${id}.hpp from ${arg_MODEL}"
     VERBATIM)
   add_custom_target(${target}_headers DEPENDS "${umbrella}")

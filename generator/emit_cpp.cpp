@@ -38,6 +38,10 @@ namespace {
 
 enum class Prec { kAdd = 0, kMul = 1, kAtom = 2 };
 
+// Positive integer powers print as products up to this exponent: the
+// kinematics needs squares, a constraints file's time polynomial up to t^9.
+constexpr long kMaxProductPower = 9;
+
 struct Printed {
   std::string text;
   Prec prec;
@@ -75,7 +79,7 @@ class Emitter {
       body_.code += fmt::format("  const S {} = {};\n", name, text);
     }
     for (const Output& o : outputs) body_.code += fmt::format("  {} = {};\n", o.lvalue, print(o.value).text);
-    for (const char* input : {"q", "qd", "qdd", "p"})
+    for (const char* input : {"q", "qd", "qdd", "t", "p"})
       if (inputs_.count(input)) body_.inputs_used.emplace_back(input);
     return body_;
   }
@@ -156,7 +160,7 @@ class Emitter {
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
     if (program_.index_of(e) >= 0) throw std::logic_error("emit: temporary used before definition: " + name);
     const std::string input = name.substr(0, name.find_first_of(".["));
-    if (input != "q" && input != "qd" && input != "qdd" && input != "p")
+    if (input != "q" && input != "qd" && input != "qdd" && input != "t" && input != "p")
       throw std::invalid_argument("emit: unknown symbol " + name);
     inputs_.insert(input);
     if (input == "p") return {"S(" + name + ")", Prec::kAtom};
@@ -243,7 +247,7 @@ class Emitter {
     const ex& x = e.op(1);
     if (!is_a<GiNaC::numeric>(x)) throw std::invalid_argument("emit: symbolic exponent");
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(x);
-    if (n.is_integer() && n.is_positive() && n.to_long() <= 4) {
+    if (n.is_integer() && n.is_positive() && n.to_long() <= kMaxProductPower) {
       const std::string b = wrap(print(base), Prec::kAtom);
       std::string text = b;
       for (long i = 1; i < n.to_long(); ++i) text += " * " + b;

@@ -1,5 +1,6 @@
 #include "generate.hpp"
 
+#include "constraints.hpp"
 #include "csv.hpp"
 #include "model_io.hpp"
 #include "kane.hpp"
@@ -37,15 +38,20 @@ struct Shape {
   bool per_body = false;
 };
 
+// The precondition of the dynamics functions (templates/function.in).
+const char* const kDynamicsPre =
+    "Inputs are finite; for a model that passes validation M(q) is symmetric\n/// positive definite.";
+
 struct FunctionSpec {
   std::string name;
   std::string file;
   std::string brief;
-  std::vector<std::string> inputs;  ///< subset of q, qd, qdd in signature order
+  std::vector<std::string> inputs;  ///< subset of q, qd, qdd, t in signature order
   std::string return_doc;
   std::string result;               ///< local variable name
   Shape shape;
   std::vector<GiNaC::ex> values;    ///< row-major, body after body when per_body
+  std::string pre = kDynamicsPre;   ///< precondition in the doc block (function.in only)
 };
 
 const std::map<std::string, std::string>& input_docs() {
@@ -53,6 +59,7 @@ const std::map<std::string, std::string>& input_docs() {
       {"q", "q: joint positions (rad or m), kDof"},
       {"qd", "qd: joint velocities, kDof"},
       {"qdd", "qdd: joint accelerations, kDof"},
+      {"t", "t: time (s), a scalar of type S (0.0, not 0: S is deduced from it)"},
       {"p", "p: model parameters (see Parameters)"}};
   return docs;
 }
@@ -114,7 +121,9 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const std::string& in = inputs[i];
     args += i ? ", " : "";
-    args += in == "p" ? "const Parameters& p" : fmt::format("const Eigen::Matrix<S, kDof, 1>& {}", in);
+    args += in == "p"   ? std::string("const Parameters& p")
+            : in == "t" ? std::string("const S& t")
+                        : fmt::format("const Eigen::Matrix<S, kDof, 1>& {}", in);
     docs += (i ? "\n" : "") + std::string("/// \\param ") + input_docs().at(in);
     if (!body.uses(in)) unused += fmt::format("  static_cast<void>({});\n", in);
   }
@@ -128,6 +137,7 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   } else {
     values.emplace("RETURN_TYPE", element);
     values.emplace("RESULT_TYPE", element);
+    values.emplace("PRE", spec.pre);
   }
   return {spec.name, spec.file, body.ops, fill_template(tpl.at(file), values, file)};
 }
@@ -175,6 +185,35 @@ std::vector<FunctionSpec> kane_specs(const Kane& k) {
        "c, kDof x kDof", "c", matrix_shape(n), k.c},
       {"kane_f", "kane", std::string("Kane's generalized active force of gravity f(q).") + kKaneConvention, {"q"},
        "f, kDof", "f", vector_shape(n), k.f}};
+}
+
+const char* const kConstraintConvention =
+    "\n/// Rows in the order of kConstraintNames: holonomic, \\f$\\Phi(q,t) = g(q) - s(t) = 0\\f$, or"
+    "\n/// velocity-level, \\f$B(q)\\,\\dot q = \\beta(t)\\f$ with \\f$\\Phi = 0\\f$, \\f$\\Phi_t = -\\beta\\f$,"
+    "\n/// \\f$\\Phi_{tt} = -\\dot\\beta\\f$ (kConstraintHolonomic), so that every row has"
+    "\n/// \\f$B\\dot q + \\Phi_t = 0\\f$ and \\f$B\\ddot q + \\dot B\\dot q + \\Phi_{tt} = 0\\f$."
+    "\n/// mbgen::constraint_rhs (mbgen/constrained.hpp) makes gamma of \\f$B\\ddot q = \\gamma\\f$ from them.";
+
+// Phi, B, Bdot qd and the time terms of the constraint rows (constraints.hpp)
+std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n) {
+  const int m = static_cast<int>(c.phi.size());
+  const Shape column{"kConstraints", "1", m, 1, false};
+  const auto brief = [](const char* what) { return std::string(what) + kConstraintConvention; };
+  const char* const pre = "Inputs are finite.";
+  return {
+      {"constraint_phi", "constraints", brief("Constraint residuals Phi(q, t), zero on the constraint manifold."),
+       {"q", "t"}, "Phi, kConstraints (m or rad; 0 in velocity rows)", "phi", column, c.phi, pre},
+      {"constraint_jacobian", "constraints",
+       brief("Constraint Jacobian B(q) = dPhi/dq; a velocity row holds its B(q) of B qd = beta(t)."), {"q"},
+       "B, kConstraints x kDof", "B", {"kConstraints", "kDof", m, n, false}, c.jacobian, pre},
+      {"constraint_bias", "constraints",
+       brief("Velocity-product term Bdot(q, qd) qd, the constraint acceleration B qdd would need at qdd = 0."),
+       {"q", "qd"}, "Bdot qd, kConstraints (m/s^2 or rad/s^2)", "bias", column, c.bias, pre},
+      {"constraint_phi_t", "constraints",
+       brief("Partial time derivative Phi_t(t) = dPhi/dt (B(q) does not depend on t)."), {"t"},
+       "Phi_t, kConstraints", "phi_t", column, c.phi_t, pre},
+      {"constraint_phi_tt", "constraints", brief("Second partial time derivative Phi_tt(t) = d2Phi/dt2."), {"t"},
+       "Phi_tt, kConstraints", "phi_tt", column, c.phi_tt, pre}};
 }
 
 std::vector<GiNaC::ex> flatten(const std::vector<sym::Vec3>& per_body) {
@@ -281,6 +320,22 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
        "tau, kDof: joint forces (N) and torques (N m)", "tau", vector_shape(model.dof()), d.inverse_dynamics}};
   for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
+  // constraint terms on the same world kinematics, with t the time symbol of the emitted functions
+  const bool constrained = options.constraints.size() > 0;
+  std::vector<std::string> constraint_names;
+  std::string constraint_holonomic;
+  if (constrained) {
+    start = Clock::now();
+    const GiNaC::realsymbol t("t");
+    const SymConstraints c = derive_constraints(sm, kin, program, options.constraints, t);
+    progress(fmt::format("constraints: {} rows, {} temporaries in all, {:.2f} s", c.phi.size(), program.temps().size(),
+                         seconds(start)));
+    for (FunctionSpec& s : constraint_specs(c, model.dof())) specs.push_back(std::move(s));
+    for (const ConstraintRow& row : options.constraints.rows) {
+      constraint_names.push_back(row.label);
+      constraint_holonomic += std::string(constraint_holonomic.empty() ? "" : ", ") + (row.holonomic() ? "true" : "false");
+    }
+  }
 
   std::vector<EmittedFunction> functions;
   for (const FunctionSpec& spec : specs) {
@@ -289,10 +344,15 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     functions.push_back(emit_function(program, spec, options.mode, tpl));
   }
 
+  const std::string sources =
+      constrained ? fmt::format("{} with constraints {}", comment_text(options.model_file_name),
+                                comment_text(options.constraints_file_name))
+                  : comment_text(options.model_file_name);
   auto banner = [&](const std::vector<const EmittedFunction*>& fs) {
-    std::string b = fmt::format(
-        "// DO NOT EDIT: generated by mbgen {} from {} ({}).\n// SHA-256 of model, options and templates: {}\n",
-        MBGEN_VERSION, comment_text(options.model_file_name), comment_text(options.option_summary), hash);
+    std::string b = fmt::format("// DO NOT EDIT: generated by mbgen {} from {} ({}).\n// SHA-256 of model, {}options and "
+                                "templates: {}\n",
+                                MBGEN_VERSION, sources, comment_text(options.option_summary),
+                                constrained ? "constraints, " : "", hash);
     if (!fs.empty()) b += "// Operation counts:\n";
     for (const EmittedFunction* f : fs) b += fmt::format("//   {}: {}\n", f->name, ops_text(f->ops));
     b.pop_back();
@@ -310,6 +370,9 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       {"NB", std::to_string(model.bodies.size())},
       {"JOINT_NAMES", quoted_list(model.coordinate_names())},
       {"BODY_NAMES", quoted_list(body_names)},
+      {"NC", std::to_string(constraint_names.size())},
+      {"CONSTRAINT_NAMES", quoted_list(constraint_names)},
+      {"CONSTRAINT_HOLONOMIC", constraint_holonomic},
       {"GRAVITY", fmt::format("{}, {}, {}", format_double(model.gravity.x()), format_double(model.gravity.y()),
                               format_double(model.gravity.z()))},
       {"PARAMETERS", options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : ""}};
@@ -358,12 +421,21 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
     throw ModelError(options.model_file_name, 0, "",
                      fmt::format("{} degrees of freedom, more than the limit of {} for mbgen generate", model.dof(),
                                  kMaxGenerateDof));
+  // the loader checks the names; this guards callers that build rows themselves
+  for (const ConstraintRow& row : options.constraints.rows) {
+    const bool point_row = row.kind == RowKind::kPointProjection || row.kind == RowKind::kPointVelocity;
+    bool valid = !point_row || (row.body >= 0 && static_cast<std::size_t>(row.body) < model.bodies.size());
+    for (const auto& weight : row.weights) valid = valid && weight.first >= 0 && weight.first < model.dof();
+    if (!valid) throw std::invalid_argument(fmt::format("constraint row '{}': no such body or coordinate", row.label));
+  }
 
   // templates, read once; their bytes go into the banner hash
   const std::vector<std::string> template_names{"umbrella.hpp.in", "model_info.hpp.in", "parameters.in",
                                                 "quantity.hpp.in", "function.in", "array_function.in"};
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
+  if (options.constraints.size() > 0)
+    hashed += std::string("constraints") + '\0' + options.constraints_file_name + '\0' + options.constraints_text + '\0';
   for (const std::string& t : template_names) {
     tpl[t] = read_text_file(options.template_dir / t);
     hashed += t + '\0' + tpl[t] + '\0';

@@ -1,12 +1,14 @@
-// `mbgen generate`: model -> derivation -> emission through templates/ ->
-// header files. Output is a pure function of the model, the options and the
-// templates (byte-identical on every run).
+// `mbgen generate`: model (and optionally a constraints file) -> derivation ->
+// emission through templates/ -> header files. Output is a pure function of
+// the model, the constraints, the options and the templates (byte-identical on
+// every run).
 #pragma once
 
 #include "emit_cpp.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
 
+#include <mbgen/constraint_set.hpp>
 #include <mbgen/model.hpp>
 
 #include <filesystem>
@@ -30,6 +32,9 @@ struct GenerateOptions {
   std::function<void(const std::string&)> progress;  ///< one line per step (stderr in the CLI)
   std::size_t max_temporaries = kDefaultMaxTemporaries;  ///< expression-size cap (Program temporaries)
   std::function<bool()> interrupted;  ///< polled while deriving and emitting; true throws Interrupted
+  ConstraintSet constraints;          ///< rows of the constraint_* functions; none: no constraints.hpp
+  std::string constraints_file_name;  ///< shown in the banner (no directories) when there are rows
+  std::string constraints_text;       ///< the constraints file's bytes, hashed into the banner
 };
 
 struct GeneratedFile {
@@ -48,10 +53,13 @@ struct EmittedFunction {
 /// True for a valid C++ identifier that is safe as a file name.
 bool is_identifier(const std::string& s);
 
-/// Derives and emits every header in memory. Throws ModelError (naming
+/// Derives and emits every header in memory; with constraint rows also
+/// ID/constraints.hpp (constraint_phi, constraint_jacobian, constraint_bias,
+/// constraint_phi_t, constraint_phi_tt). Throws ModelError (naming
 /// options.model_file_name) when the model has more than kMaxGenerateDof
 /// degrees of freedom or needs more than options.max_temporaries temporaries,
-/// and Interrupted when options.interrupted() turns true.
+/// std::invalid_argument when a constraint row names a body or coordinate the
+/// model does not have, and Interrupted when options.interrupted() turns true.
 std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOptions& options);
 
 /// Writes the files under `out_dir`, after checking that every path stays

@@ -1,6 +1,8 @@
-// `mbgen generate MODEL --out DIR`: emit the closed-form dynamics headers.
+// `mbgen generate MODEL --out DIR [--constraints FILE]`: emit the closed-form
+// dynamics headers (and the constraint terms of a constraints file).
 #include "cli.hpp"
 
+#include "constraint_io.hpp"
 #include "generate.hpp"
 #include "model_io.hpp"
 #include "templates.hpp"
@@ -47,6 +49,7 @@ class InterruptScope {
 
 struct GenerateCliOptions {
   std::string model;
+  std::string constraints;
   std::string out;
   std::string name;
   std::string params = "numeric";
@@ -61,6 +64,10 @@ int run_generate(const GenerateCliOptions& o) {
   load.subject = o.subject;
   if (!o.gravity.empty()) load.gravity = finite_gravity(o.gravity);
   const Model model = load_model(o.model, load);
+  // a bad constraints file stops here, before anything is derived or written
+  const ConstraintSet constraints = o.constraints.empty() ? ConstraintSet{} : load_constraints(o.constraints, model).constraints;
+  if (!o.constraints.empty() && constraints.size() == 0)
+    throw ModelError(o.constraints, 0, "constraints", "the list is empty: there is nothing to generate");
 
   const std::filesystem::path model_path(o.model);
   GenerateOptions g;
@@ -73,6 +80,11 @@ int run_generate(const GenerateCliOptions& o) {
   g.template_dir = o.templates.empty() ? default_template_dir() : std::filesystem::path(o.templates);
   g.model_file_name = model_path.filename().string();
   g.model_text = read_text_file(model_path);
+  if (!o.constraints.empty()) {
+    g.constraints = constraints;
+    g.constraints_file_name = std::filesystem::path(o.constraints).filename().string();
+    g.constraints_text = read_text_file(o.constraints);
+  }
   g.option_summary = fmt::format("{}, params {}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
                                  o.gravity.empty() ? "" : fmt::format(", gravity [{}, {}, {}]", o.gravity[0], o.gravity[1], o.gravity[2]));
   g.progress = [](const std::string& line) { std::cerr << "mbgen generate: " << line << "\n"; };
@@ -92,6 +104,9 @@ void add_generate_command(CLI::App& app, int& result) {
   CLI::App* cmd = app.add_subcommand("generate", "Derive M, V, G and inverse dynamics and emit C++ headers");
   cmd->add_option("MODEL", opts->model, "model file (.yaml, .yml or .urdf)")->required();
   cmd->add_option("--out", opts->out, "output folder; writes OUT/ID.hpp and OUT/ID/*.hpp")->required();
+  cmd->add_option("--constraints", opts->constraints,
+                  "constraints file (models/constraints.md): also emit ID/constraints.hpp with constraint_phi, "
+                  "constraint_jacobian, constraint_bias, constraint_phi_t, constraint_phi_tt");
   cmd->add_option("--name", opts->name, "identifier ID: namespace mbgen::models::ID and file stem (default: model file stem)");
   cmd->add_option("--params", opts->params, "numeric: parameters folded into constants; symbolic: a Parameters argument")
       ->check(CLI::IsMember({"numeric", "symbolic"}));
