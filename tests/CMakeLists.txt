@@ -17,6 +17,11 @@ add_dependencies(mbgen_tests mbgen)
 # another name, compared with the checked-in generated/arm2.hpp (add_model_test).
 mbgen_add_model(mbgen_arm2_fresh MODEL ${PROJECT_SOURCE_DIR}/models/arm2.yaml NAME arm2_fresh)
 target_link_libraries(mbgen_tests PRIVATE mbgen_arm2_fresh)
+# and with CONSTRAINTS: arm3d under an element of every constraint kind
+# (generated_constraints_test compares its constraint_* with the numeric terms).
+mbgen_add_model(mbgen_arm3d_every_kind MODEL ${PROJECT_SOURCE_DIR}/models/arm3d.urdf NAME arm3d_every_kind
+  CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/arm3d_every_kind.constraints.yaml)
+target_link_libraries(mbgen_tests PRIVATE mbgen_arm3d_every_kind)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -182,6 +183,82 @@ joints:
   EXPECT_NE(info.find(R"("pivot\012#error injected")"), std::string::npos) << info;
   EXPECT_EQ(info.find("\n#error"), std::string::npos) << info;
   EXPECT_NE(info.find("// rod?\n"), std::string::npos) << info;
+}
+
+// the SHA-256 line of a header's banner
+std::string hash_line(const std::string& header) {
+  const std::size_t at = header.find("// SHA-256");
+  return at == std::string::npos ? "" : header.substr(at, header.find('\n', at) - at);
+}
+
+TEST(GenerateCli, HelpDocumentsConstraints) {
+  const fs::path dir = scratch("generate_cli_help");
+  const auto r = run_mbgen(dir, "generate --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("--constraints"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("models/constraints.md"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("constraint_jacobian"), std::string::npos) << r.out;
+}
+
+TEST(GenerateCli, BadConstraintsFileExitsTwoAndWritesNothing) {
+  const fs::path dir = scratch("generate_cli_bad_constraints");
+  struct Case {
+    std::string text, message;  // message: what follows "mbgen: error: FILE"
+  };
+  const std::vector<Case> cases{
+      {"constraints:\n  - name: tip\n    type: point_on_plane\n    body: hand\n    normal: [1, 0, 0]\n    offset: 0\n",
+       ":4: constraint tip: unknown body 'hand' in model 'arm2'"},
+      {"constraints:\n  - name: gear\n    type: coupling\n    coordinate: shoulder\n    to: wrist\n    ratio: 1\n",
+       ":5: constraint gear: unknown coordinate 'wrist' (model 'arm2' has: shoulder, elbow)"},
+      {"constraints:\n  - name: tip\n    type: point_on_plane\n    body: link2\n    normal: [0, 0, 0]\n    offset: 0\n",
+       ":5: constraint tip: 'normal' must not be zero"},
+      {"constraints:\n  - name: tip\n    type: hinge\n", ":3: constraint tip: unknown type 'hinge'"},
+      {"constraints: []\n", ": constraints: the list is empty: there is nothing to generate"}};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path file = write(dir / ("bad" + std::to_string(i) + ".constraints.yaml"), cases[i].text);
+    const fs::path out = dir / ("out" + std::to_string(i));
+    const auto r = run_mbgen(dir, "generate " + shell_quoted(kArm2) + " --constraints " + shell_quoted(file) + " --out " +
+                                      shell_quoted(out));
+    EXPECT_EQ(r.code, 2) << cases[i].text << r.err;
+    EXPECT_EQ(r.err.rfind("mbgen: error: " + file.string() + cases[i].message, 0), 0u) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(out)) << "wrote into --out for " << cases[i].text;
+  }
+}
+
+TEST(GenerateCli, ConstraintsFileEntersTheBannerAndTheHash) {
+  const fs::path dir = scratch("generate_cli_constraints_hash");
+  const std::string rows =
+      "constraints:\n  - {name: tip, type: point_on_plane, body: link2, point: [0.5, 0, 0], normal: [1, 0, 0], "
+      "offset: {polynomial: [0.5, 0.1, 0, 0, 0, 0.01]}}\n";
+  const fs::path a = write(dir / "a.constraints.yaml", rows);
+  const fs::path b = write(dir / "b.constraints.yaml", "# the same row, another comment\n" + rows);
+  auto generate = [&](const std::string& options, const std::string& out) {
+    const auto r = run_mbgen(dir, "generate " + shell_quoted(kArm2) + " --out " + shell_quoted(dir / out) + options);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return dir / out / "arm2";
+  };
+  const fs::path with_a = generate(" --constraints " + shell_quoted(a), "a");
+  const fs::path with_b = generate(" --constraints " + shell_quoted(b), "b");
+  const fs::path without = generate("", "none");
+
+  const std::string header = slurp(with_a / "constraints.hpp");
+  EXPECT_NE(header.find("from arm2.yaml with constraints a.constraints.yaml (default subject, params numeric)"),
+            std::string::npos)
+      << header;
+  EXPECT_EQ(header.find(dir.string()), std::string::npos) << "a directory in the banner";
+  for (const char* f : {"constraint_phi(", "constraint_jacobian(", "constraint_bias(", "constraint_phi_t(",
+                        "constraint_phi_tt("})
+    EXPECT_NE(header.find(f), std::string::npos) << f;
+  EXPECT_NE(slurp(with_a / "model_info.hpp").find("kConstraints = 1;"), std::string::npos);
+  EXPECT_NE(slurp(with_a / "model_info.hpp").find("kConstraintNames = {\"tip\"};"), std::string::npos);
+  // the bytes of the constraints file are hashed, so a changed comment changes every banner
+  for (const char* f : {"constraints.hpp", "mass_matrix.hpp", "model_info.hpp"})
+    EXPECT_NE(hash_line(slurp(with_a / f)), hash_line(slurp(with_b / f))) << f;
+  EXPECT_NE(hash_line(slurp(with_a / "mass_matrix.hpp")), hash_line(slurp(without / "mass_matrix.hpp")));
+  EXPECT_FALSE(fs::exists(without / "constraints.hpp"));
+  EXPECT_NE(slurp(without / "model_info.hpp").find("kConstraints = 0;"), std::string::npos);
+  EXPECT_EQ(slurp(without.parent_path() / "arm2.hpp").find("constraint"), std::string::npos);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ const fs::path kSource(MBGEN_SOURCE_DIR);
 
 struct Shipped {
   std::string id, model, params;
+  std::string constraints;  ///< optional fourth field
 };
 
 std::vector<Shipped> shipped_models() {
@@ -28,7 +29,7 @@ std::vector<Shipped> shipped_models() {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
     Shipped s;
-    fields >> s.id >> s.model >> s.params;
+    fields >> s.id >> s.model >> s.params >> s.constraints;
     list.push_back(s);
   }
   return list;
@@ -47,8 +48,10 @@ TEST(Regen, FreshGenerationReproducesGeneratedFolder) {
   const fs::path run1 = scratch("regen_1"), run2 = scratch("regen_2");
   for (const Shipped& s : models) {
     for (const fs::path& out : {run1, run2}) {
+      const std::string constraints =
+          s.constraints.empty() ? "" : " --constraints '" + (kSource / s.constraints).string() + "'";
       const auto r = run_mbgen(out, "generate '" + (kSource / s.model).string() + "' --out '" + (out / "h").string() +
-                                        "' --name " + s.id + " --params " + s.params);
+                                        "' --name " + s.id + " --params " + s.params + constraints);
       ASSERT_EQ(r.code, 0) << r.err;
     }
   }
@@ -76,6 +79,15 @@ TEST(Regen, BannerNamesVersionModelAndHashButNoPathOrDate) {
   EXPECT_NE(header.find("inverse_dynamics:"), std::string::npos);
   EXPECT_EQ(header.find(MBGEN_SOURCE_DIR), std::string::npos) << "absolute path in the banner";
   EXPECT_EQ(header.find("2026"), std::string::npos) << "a date in the banner";
+}
+
+TEST(Regen, ConstrainedBannerNamesTheConstraintsFile) {
+  const std::string header = slurp(kSource / "generated" / "chain3_constrained.hpp");
+  EXPECT_NE(header.find("from chain3_constrained.yaml with constraints chain3_line.constraints.yaml"), std::string::npos)
+      << header;
+  EXPECT_NE(header.find("SHA-256 of model, constraints, options and templates"), std::string::npos);
+  EXPECT_NE(header.find("constraint_jacobian:"), std::string::npos);
+  EXPECT_NE(header.find("#include \"chain3_constrained/constraints.hpp\""), std::string::npos);
 }
 
 }  // namespace

@@ -115,6 +115,13 @@ inline constexpr double kEquationsOfMotion = 1e-9;
 /// terms and the projection after every output step; seen 3e-15 on the report's chain.
 inline constexpr double kConstraintResidual = 1e-8;
 
+/// qdd and lambda of one constrained system solved twice, once from the emitted
+/// M, V, G and constraint terms and once from the numeric ones (rnea.hpp,
+/// constraint_set.hpp): the inputs agree to ~1e-15 relative and the solve
+/// amplifies that by cond([M B^T; B 0]), ~1e3 on the report's chain near its
+/// initial pose, so ~1e-12; 1e-10 leaves a margin, a wrong term would be O(1).
+inline constexpr double kEmittedVsNumericSolve = 1e-10;
+
 /// Relative drift of T + U of a free tree with tau = 0 (RKF78 at 1e-12 per step),
 /// relative to the largest kinetic energy of the run (U's zero is arbitrary):
 /// the bound; seen 3e-14 over 10 s of the chin-up tree.
