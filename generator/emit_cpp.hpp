@@ -33,7 +33,7 @@ struct Output {
 struct EmittedBody {
   std::string code;  ///< statements, indented by two spaces, one per line
   OpCount ops;
-  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "p" appear
+  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "t", "p" appear
   std::vector<std::string> inputs_used;
 };
 
@@ -54,7 +54,7 @@ class EmitCache {
 /// Emits the statements computing `outputs` from the temporaries of `program`
 /// they depend on. Temporaries are `const S tN`, numbered in emission order;
 /// sin/cos temporaries keep their names (s3, c3). Inputs are the program's
-/// free symbols, printed by name (q[k], qd[k], qdd[k]; parameters p.* as S(p.*)).
+/// free symbols, printed by name (q[k], qd[k], qdd[k], the time t; parameters p.* as S(p.*)).
 /// `cache`, if given, must have been used with this program only; the output is
 /// the same with or without it.
 EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, EmitCache* cache = nullptr);
