@@ -75,7 +75,7 @@ class Emitter {
       body_.code += fmt::format("  const S {} = {};\n", name, text);
     }
     for (const Output& o : outputs) body_.code += fmt::format("  {} = {};\n", o.lvalue, print(o.value).text);
-    for (const char* input : {"q", "qd", "qdd", "p"})
+    for (const char* input : {"q", "qd", "qdd", "tau", "p"})
       if (inputs_.count(input)) body_.inputs_used.emplace_back(input);
     return body_;
   }
@@ -156,7 +156,7 @@ class Emitter {
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
     if (program_.index_of(e) >= 0) throw std::logic_error("emit: temporary used before definition: " + name);
     const std::string input = name.substr(0, name.find_first_of(".["));
-    if (input != "q" && input != "qd" && input != "qdd" && input != "p")
+    if (input != "q" && input != "qd" && input != "qdd" && input != "tau" && input != "p")
       throw std::invalid_argument("emit: unknown symbol " + name);
     inputs_.insert(input);
     if (input == "p") return {"S(" + name + ")", Prec::kAtom};

@@ -32,14 +32,14 @@ struct Output {
 struct EmittedBody {
   std::string code;  ///< statements, indented by two spaces, one per line
   OpCount ops;
-  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "p" appear
+  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "tau", "p" appear
   std::vector<std::string> inputs_used;
 };
 
 /// Emits the statements computing `outputs` from the temporaries of `program`
 /// they depend on. Temporaries are `const S tN`, numbered in emission order;
 /// sin/cos temporaries keep their names (s3, c3). Inputs are the program's
-/// free symbols, printed by name (q[k], qd[k], qdd[k]; parameters p.* as S(p.*)).
+/// free symbols, printed by name (q[k], qd[k], qdd[k], tau[k]; parameters p.* as S(p.*)).
 EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs);
 
 /// A double as a C++ literal that reads back to the same value and always has

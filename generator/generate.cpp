@@ -1,6 +1,7 @@
 #include "generate.hpp"
 
 #include "csv.hpp"
+#include "forward_dynamics.hpp"
 #include "model_io.hpp"
 #include "kane.hpp"
 #include "kinematics.hpp"
@@ -46,6 +47,8 @@ struct FunctionSpec {
   std::string result;               ///< local variable name
   Shape shape;
   std::vector<GiNaC::ex> values;    ///< row-major, body after body when per_body
+  std::vector<Output> extra = {};   ///< further outputs the template declares (forward dynamics: its pivots)
+  std::string template_file = {};   ///< instead of function.in / array_function.in
 };
 
 const std::map<std::string, std::string>& input_docs() {
@@ -53,6 +56,7 @@ const std::map<std::string, std::string>& input_docs() {
       {"q", "q: joint positions (rad or m), kDof"},
       {"qd", "qd: joint velocities, kDof"},
       {"qdd", "qdd: joint accelerations, kDof"},
+      {"tau", "tau: joint forces (N) and torques (N m), kDof"},
       {"p", "p: model parameters (see Parameters)"}};
   return docs;
 }
@@ -106,6 +110,7 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   std::vector<Output> outputs;
   for (std::size_t i = 0; i < spec.values.size(); ++i)
     if (!spec.values[i].is_zero()) outputs.push_back({element_lvalue(spec, i), spec.values[i]});
+  outputs.insert(outputs.end(), spec.extra.begin(), spec.extra.end());
   const EmittedBody body = emit_body(program, outputs);
 
   std::vector<std::string> inputs = spec.inputs;
@@ -122,7 +127,8 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   std::map<std::string, std::string> values{
       {"BRIEF", spec.brief}, {"PARAM_DOCS", docs}, {"RETURN_DOC", spec.return_doc}, {"OPS", ops_text(body.ops)},
       {"NAME", spec.name}, {"ARGS", args}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
-  const char* file = spec.shape.per_body ? "array_function.in" : "function.in";
+  const std::string file =
+      !spec.template_file.empty() ? spec.template_file : spec.shape.per_body ? "array_function.in" : "function.in";
   if (spec.shape.per_body) {
     values.emplace("ELEMENT_TYPE", element);
   } else {
@@ -175,6 +181,25 @@ std::vector<FunctionSpec> kane_specs(const Kane& k) {
        "c, kDof x kDof", "c", matrix_shape(n), k.c},
       {"kane_f", "kane", std::string("Kane's generalized active force of gravity f(q).") + kKaneConvention, {"q"},
        "f, kDof", "f", vector_shape(n), k.f}};
+}
+
+// V + G in one function, and forward dynamics computing M and V + G in one body
+// (each sin and cos once) followed by the emitted L^T D L solve
+std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+  const int n = sm.dof();
+  std::vector<GiNaC::ex> tau;
+  for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
+  const ForwardDynamicsSolve fd = ltdl_forward_dynamics(sm, d.mass_matrix, d.bias, tau, program);
+  std::vector<Output> pivots;
+  for (int k = 0; k < n; ++k) pivots.push_back({fmt::format("pivot[{}]", k), fd.pivot[static_cast<std::size_t>(k)]});
+  return {
+      {"bias", "bias", "Bias forces h(q, qd) = V(q, qd) + G(q) in one pass (recursive Newton-Euler).", {"q", "qd"},
+       "h, kDof: tau = M(q) qdd + h(q, qd)", "h", vector_shape(n), d.bias},
+      {"forward_dynamics", "forward_dynamics",
+       "Forward dynamics qdd = M(q)^-1 (tau - V(q, qd) - G(q)): M and V + G in one body, then an\n"
+       "/// unpivoted L^T D L factorisation of M along the tree (no fill-in) and its solve, unrolled.",
+       {"q", "qd", "tau"}, "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd",
+       vector_shape(n), fd.qdd, pivots, "forward_dynamics.in"}};
 }
 
 std::vector<GiNaC::ex> flatten(const std::vector<sym::Vec3>& per_body) {
@@ -279,6 +304,7 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       {"inverse_dynamics", "inverse_dynamics",
        "Inverse dynamics tau = M(q) qdd + V(q, qd) + G(q) (recursive Newton-Euler).", {"q", "qd", "qdd"},
        "tau, kDof: joint forces (N) and torques (N m)", "tau", vector_shape(model.dof()), d.inverse_dynamics}};
+  for (FunctionSpec& s : dynamics_extra_specs(sm, d, program)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
 
@@ -361,7 +387,8 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
 
   // templates, read once; their bytes go into the banner hash
   const std::vector<std::string> template_names{"umbrella.hpp.in", "model_info.hpp.in", "parameters.in",
-                                                "quantity.hpp.in", "function.in", "array_function.in"};
+                                                "quantity.hpp.in", "function.in", "array_function.in",
+                                                "forward_dynamics.in"};
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
   for (const std::string& t : template_names) {

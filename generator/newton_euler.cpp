@@ -1,5 +1,10 @@
 #include "newton_euler.hpp"
 
+#include "emit_cpp.hpp"
+#include "kinematics.hpp"
+
+#include <string>
+
 namespace mbgen {
 
 using GiNaC::ex;
@@ -126,7 +131,82 @@ std::vector<ex> newton_euler(const SymModel& sm, const std::vector<JointFrame>& 
   return tau;
 }
 
-std::vector<ex> composite_rigid_body(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
+// M_ij = S_i . (I_j S_j) with every joint's motion S = (omega, v) and every subtree's
+// composite spatial inertia I_j taken once in world axes about the world origin:
+// per entry one 6-vector dot product, on parallel hinge axes two products.
+std::vector<ex> composite_rigid_body_world(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
+  const Model& model = sm.model();
+  const std::size_t nb = model.bodies.size();
+  const auto n = static_cast<std::size_t>(sm.dof());
+  const Kinematics kin = derive_kinematics(sm, frames, program, KinematicsOrder::kPose);
+
+  // each body's mass, first moment h = m c and inertia about the world origin,
+  // world axes (symmetric: the upper triangle is computed and mirrored)
+  std::vector<ex> m(nb, ex(0));
+  std::vector<Vec3> h(nb, sym::zero3());
+  std::vector<Mat3> inertia(nb, Mat3{sym::zero3(), sym::zero3(), sym::zero3()});
+  for (std::size_t b = 1; b < nb; ++b) {
+    const SymBody& body = sm.bodies[b];
+    const Mat3& r = kin.pose[b].rotation;
+    const Vec3& c = kin.pose[b].com;
+    m[b] = body.mass;
+    h[b] = program.let(body.mass * c);
+    const Mat3 ri = program.let(sym::mul(r, body.inertia));
+    const ex hc = program.let(body.mass * program.let(sym::dot(c, c)));
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t k = i; k < 3; ++k) {
+        const ex rotated = program.let(sym::dot(ri[i], r[k]));
+        inertia[b][i][k] = inertia[b][k][i] = program.let(rotated + (i == k ? hc : ex(0)) - h[b][i] * c[k]);
+      }
+  }
+  // summed over each subtree: children come after their parents in joint order
+  for (std::size_t jj = model.joints.size(); jj-- > 0;) {
+    const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);
+    if (p == 0) continue;
+    m[p] = program.let(m[p] + m[c]);
+    h[p] = program.let(h[p] + h[c]);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t k = i; k < 3; ++k) inertia[p][i][k] = inertia[p][k][i] = program.let(inertia[p][i][k] + inertia[c][i][k]);
+  }
+
+  // per coordinate: its motion S = (omega, v of the point at the origin) and the
+  // momentum I S of the subtree it moves, f linear and n about the origin
+  std::vector<Vec3> omega(n), v(n), f(n), moment(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ji = static_cast<std::size_t>(model.coordinates[i]);
+    const auto b = static_cast<std::size_t>(model.joints[ji].child);
+    const Vec3& a = kin.joint_axis[ji];
+    if (is_revolute(model.joints[ji])) {
+      omega[i] = a;
+      v[i] = program.let(sym::cross(kin.pose[b].origin, a));
+      f[i] = program.let(m[b] * v[i] + sym::cross(a, h[b]));
+      moment[i] = program.let(sym::mul(inertia[b], a) + sym::cross(h[b], v[i]));
+    } else {
+      omega[i] = sym::zero3();
+      v[i] = a;
+      f[i] = program.let(m[b] * a);
+      moment[i] = program.let(sym::cross(h[b], a));
+    }
+  }
+
+  // M_ij for i = j and every coordinate i on the path from j to the root
+  std::vector<ex> mm(n * n, ex(0));
+  for (std::size_t j = 0; j < n; ++j) {
+    auto jj = static_cast<std::size_t>(model.coordinates[j]);
+    mm[j * n + j] = program.let(sym::dot(omega[j], moment[j]) + sym::dot(v[j], f[j]));
+    for (auto p = static_cast<std::size_t>(model.joints[jj].parent); p != 0;
+         p = static_cast<std::size_t>(model.joints[jj].parent)) {
+      jj = static_cast<std::size_t>(model.bodies[p].parent_joint);
+      if (model.joints[jj].coordinate < 0) continue;
+      const auto i = static_cast<std::size_t>(model.joints[jj].coordinate);
+      mm[i * n + j] = mm[j * n + i] = program.let(sym::dot(omega[i], moment[j]) + sym::dot(v[i], f[j]));
+    }
+  }
+  return mm;
+}
+
+// Each composite force carried to the root through one joint transform per entry.
+std::vector<ex> composite_rigid_body_local(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
   const Model& model = sm.model();
   const std::size_t nb = model.bodies.size();
   const auto n = static_cast<std::size_t>(sm.dof());
@@ -197,6 +277,19 @@ std::vector<ex> composite_rigid_body(const SymModel& sm, const std::vector<Joint
   return mm;
 }
 
+std::vector<ex> composite_rigid_body(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
+  std::vector<ex> world = composite_rigid_body_world(sm, frames, program);
+  std::vector<ex> local = composite_rigid_body_local(sm, frames, program);
+  const auto flops = [&program, n = static_cast<std::size_t>(sm.dof())](const std::vector<ex>& m) {
+    std::vector<Output> outputs;
+    for (std::size_t i = 0; i < m.size(); ++i)
+      if (!m[i].is_zero()) outputs.push_back({std::to_string(i / n) + "," + std::to_string(i % n), m[i]});
+    const OpCount ops = emit_body(program, outputs).ops;
+    return ops.adds + ops.muls + ops.divs;
+  };
+  return flops(world) <= flops(local) ? world : local;
+}
+
 Dynamics derive_dynamics(const SymModel& sm, Program& program) {
   Dynamics d;
   d.n = sm.dof();
@@ -204,6 +297,7 @@ Dynamics derive_dynamics(const SymModel& sm, Program& program) {
   d.mass_matrix = composite_rigid_body(sm, frames, program);
   d.coriolis = newton_euler(sm, frames, program, true, false, false);
   d.gravity = newton_euler(sm, frames, program, false, false, true);
+  d.bias = newton_euler(sm, frames, program, true, false, true);
   d.inverse_dynamics = newton_euler(sm, frames, program, true, true, true);
   return d;
 }

@@ -52,6 +52,12 @@ ex Program::let(const ex& input) {
   }
   auto found = by_definition_.find(e);
   if (found != by_definition_.end()) return temps_[static_cast<std::size_t>(found->second)].symbol;
+  // a sum whose negation is bound already (-s1 c2 - c1 s2 beside s1 c2 + c1 s2, as
+  // in composed rotations) shares that temporary
+  if (is_a<GiNaC::add>(e)) {
+    auto negated = by_definition_.find(-e);
+    if (negated != by_definition_.end()) return -temps_[static_cast<std::size_t>(negated->second)].symbol;
+  }
   check_budget();
   GiNaC::realsymbol s;
   const int index = static_cast<int>(temps_.size());

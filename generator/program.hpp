@@ -45,7 +45,8 @@ class Program {
 
   /// Returns e itself when it is trivial (a number, a symbol, or a number times
   /// a symbol), otherwise a temporary bound to e. A numeric factor is pulled
-  /// out first, so -(a*b) and a*b share one temporary.
+  /// out first, so -(a*b) and a*b share one temporary; a sum whose negation is
+  /// bound already shares that temporary too.
   GiNaC::ex let(const GiNaC::ex& e);
   sym::Vec3 let(const sym::Vec3& v);
   sym::Mat3 let(const sym::Mat3& m);

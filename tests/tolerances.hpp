@@ -7,6 +7,13 @@ namespace mbgen::tol {
 /// expression trees: only round-off separates them (relative).
 inline constexpr double kSymbolicVsReference = 1e-12;
 
+/// The emitted forward dynamics (world-frame CRBA, unpivoted L^T D L) against the
+/// runtime's (body-frame CRBA and RNEA, Eigen LLT), relative to 1 + |qdd|_inf: both
+/// are backward stable, so they differ by about n eps cond(M); cond(M) of the shipped
+/// models stays below ~1e4 at the test states (chinup14's light hand and slider
+/// bodies), giving ~14 * 2.2e-16 * 1e4 = 3e-11.
+inline constexpr double kForwardDynamics = 1e-10;
+
 /// Closed-form balance on noise-free data: a few roundings of O(1..1000) N and N m
 /// terms (sums of ~10 products), so 1e-9 is ~1e4 ulp of the largest term.
 inline constexpr double kExactTol = 1e-9;

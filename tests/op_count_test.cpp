@@ -1,0 +1,42 @@
+// Targets of the emitted code's size (issue 8, "Benchmarks"), from the same
+// operation counts the header banners print: they fail when a derivation regresses.
+#include "emit_cpp.hpp"
+#include "newton_euler.hpp"
+#include "program.hpp"
+#include "sym_model.hpp"
+#include "test_models.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+/// O(n) part allowed on top of 2 n^2: per link the world pose (rotation 12 flops,
+/// origin and CoM 8), the subtree's mass, first moment and inertia about the origin
+/// (~12) and its momentum for a unit joint speed (~8), ~40 in all; the diagonal's
+/// own 2 n are inside it.
+constexpr long kLinearFlopsPerLink = 48;
+
+long mass_matrix_flops(const mbgen::Model& model) {
+  const mbgen::SymModel sm(model, mbgen::ParamMode::kNumeric);
+  mbgen::Program program;
+  const std::vector<GiNaC::ex> m = mbgen::composite_rigid_body(sm, mbgen::joint_frames(sm, program), program);
+  const auto n = static_cast<std::size_t>(sm.dof());
+  std::vector<mbgen::Output> outputs;
+  for (std::size_t i = 0; i < n * n; ++i)
+    if (!m[i].is_zero()) outputs.push_back({fmt::format("M({}, {})", i / n, i % n), m[i]});
+  const mbgen::OpCount ops = mbgen::emit_body(program, outputs).ops;
+  return ops.adds + ops.muls + ops.divs;
+}
+
+// "M <= 2 n^2 + O(n) floating-point operations" for planar chains
+TEST(OpCount, PlanarChainMassMatrixIsTwoNSquaredPlusLinear) {
+  for (const int n : {2, 4, 8, 16, 32, 64}) {
+    const long flops = mass_matrix_flops(mbgen::test::planar_chain(static_cast<unsigned>(n), n));
+    const long bound = 2L * n * n + kLinearFlopsPerLink * n;
+    EXPECT_LE(flops, bound) << "n = " << n;
+    RecordProperty(fmt::format("chain{}_mass_matrix_flops", n), std::to_string(flops));
+  }
+}
+
+}  // namespace
