@@ -33,7 +33,7 @@ foreach(n IN LISTS MBGEN_BENCH_CHAINS)
     COMMAND make_chain_urdf ${n} ${urdf}
     DEPENDS make_chain_urdf VERBATIM)
   set(outputs ${chain_gen_dir}/chain${n}.hpp)
-  foreach(q model_info mass_matrix coriolis gravity inverse_dynamics)
+  foreach(q model_info mass_matrix coriolis gravity inverse_dynamics bias forward_dynamics)
     list(APPEND outputs ${chain_gen_dir}/chain${n}/${q}.hpp)
   endforeach()
   add_custom_command(OUTPUT ${outputs}

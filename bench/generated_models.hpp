@@ -17,7 +17,7 @@
 
 namespace mbgen::bench {
 
-// Wraps the four functions of a numeric header in namespace mbgen::models::ID.
+// Wraps the dynamics functions of a numeric header in namespace mbgen::models::ID.
 #define MBGEN_BENCH_NUMERIC_MODEL(ID)                                                                  \
   struct Generated_##ID {                                                                              \
     static constexpr int kDof = mbgen::models::ID::kDof;                                               \
@@ -29,6 +29,10 @@ namespace mbgen::bench {
     static Mat mass_matrix(const Vec& q) { return mbgen::models::ID::mass_matrix<double>(q); }         \
     static Vec coriolis(const Vec& q, const Vec& qd) { return mbgen::models::ID::coriolis<double>(q, qd); } \
     static Vec gravity(const Vec& q) { return mbgen::models::ID::gravity<double>(q); }                 \
+    static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::ID::bias<double>(q, qd); }    \
+    static Vec forward_dynamics(const Vec& q, const Vec& qd, const Vec& tau) {                         \
+      return mbgen::models::ID::forward_dynamics<double>(q, qd, tau);                                  \
+    }                                                                                                  \
   }
 
 MBGEN_BENCH_NUMERIC_MODEL(leg3);
@@ -56,6 +60,10 @@ struct Generated_chinup14_sym {
     return mbgen::models::chinup14_sym::coriolis<double>(q, qd, params);
   }
   static Vec gravity(const Vec& q) { return mbgen::models::chinup14_sym::gravity<double>(q, params); }
+  static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::chinup14_sym::bias<double>(q, qd, params); }
+  static Vec forward_dynamics(const Vec& q, const Vec& qd, const Vec& tau) {
+    return mbgen::models::chinup14_sym::forward_dynamics<double>(q, qd, tau, params);
+  }
 };
 
 }  // namespace mbgen::bench

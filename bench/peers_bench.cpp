@@ -126,10 +126,21 @@ Fixed<G> fixed_states(const States& s) {
   return f;
 }
 
+/// Forward dynamics from the separate generated M, V and G and Eigen's pivoting LDLT
+/// (the route before the emitted forward_dynamics existed).
 template <class G>
-typename G::Vec forward_dynamics(const typename G::Vec& q, const typename G::Vec& qd, const typename G::Vec& tau) {
+typename G::Vec forward_dynamics_mvg_ldlt(const typename G::Vec& q, const typename G::Vec& qd,
+                                          const typename G::Vec& tau) {
   const typename G::Mat m = G::mass_matrix(q);
   return Eigen::LDLT<typename G::Mat>(m).solve(tau - G::coriolis(q, qd) - G::gravity(q));
+}
+
+/// The generated M and bias V + G with Eigen's fixed-size (loop, not emitted) LLT.
+template <class G>
+typename G::Vec forward_dynamics_bias_llt(const typename G::Vec& q, const typename G::Vec& qd,
+                                          const typename G::Vec& tau) {
+  const typename G::Mat m = G::mass_matrix(q);
+  return Eigen::LLT<typename G::Mat>(m).solve(tau - G::bias(q, qd));
 }
 
 /// Cross-checks and registers the generated functions `G` of model `id` and,
@@ -160,7 +171,9 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
     compare("ID" + tag + "mujoco_rne", mj.inverse_dynamics_rne(s.q[i], s.qd[i], s.qdd[i]), tau);
     compare("ID" + tag + "M qdd + V + G", m.lazyProduct(s.qdd[i]) + v + g, tau);
     compare("M" + tag + "mujoco", mj.mass_matrix(s.q[i]), m);
-    compare("FD" + tag + "qdd", forward_dynamics<G>(f->q[i], f->qd[i], f->tau[i]), s.qdd[i]);
+    compare("FD" + tag + "qdd", G::forward_dynamics(f->q[i], f->qd[i], f->tau[i]), s.qdd[i]);
+    compare("FD" + tag + "M, V, G + LDLT", forward_dynamics_mvg_ldlt<G>(f->q[i], f->qd[i], f->tau[i]), s.qdd[i]);
+    compare("FD" + tag + "M, bias + LLT", forward_dynamics_bias_llt<G>(f->q[i], f->qd[i], f->tau[i]), s.qdd[i]);
     compare("FD" + tag + "mujoco", mj.forward_dynamics(s.q[i], s.qd[i], s.tau[i]), s.qdd[i]);
     if (kdl.is_chain()) {
       compare("M" + tag + "kdl", kdl.mass_matrix(s.q[i]), m);
@@ -181,7 +194,12 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
   add("M" + mid + variant, [f](std::size_t i) { keep(G::mass_matrix(f->q[i])); });
   add("V" + mid + variant, [f](std::size_t i) { keep(G::coriolis(f->q[i], f->qd[i])); });
   add("G" + mid + variant, [f](std::size_t i) { keep(G::gravity(f->q[i])); });
-  add("FD" + mid + variant, [f](std::size_t i) { keep(forward_dynamics<G>(f->q[i], f->qd[i], f->tau[i])); });
+  add("FD" + mid + variant, [f](std::size_t i) { keep(G::forward_dynamics(f->q[i], f->qd[i], f->tau[i])); });
+  add("FD" + mid + variant + "_mvg_ldlt",
+      [f](std::size_t i) { keep(forward_dynamics_mvg_ldlt<G>(f->q[i], f->qd[i], f->tau[i])); });
+  add("FD" + mid + variant + "_bias_llt",
+      [f](std::size_t i) { keep(forward_dynamics_bias_llt<G>(f->q[i], f->qd[i], f->tau[i])); });
+  add("BIAS" + mid + variant, [f](std::size_t i) { keep(G::bias(f->q[i], f->qd[i])); });
   if (!register_peers) return;
 
   // the sin/cos pairs of the hinges alone: the floor under every generated function

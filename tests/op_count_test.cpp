@@ -11,10 +11,11 @@
 
 namespace {
 
-/// O(n) part allowed on top of 2 n^2: per link the world pose (rotation 12 flops,
-/// origin and CoM 8), the subtree's mass, first moment and inertia about the origin
-/// (~12) and its momentum for a unit joint speed (~8), ~40 in all; the diagonal's
-/// own 2 n are inside it.
+/// O(n) part allowed on top of 2 n^2 (4 flops per upper-triangle entry): per link the
+/// world pose (rotation 6 flops, origin and CoM 8), the subtree's first moment and
+/// inertia about the origin (~9) and its momentum for a unit joint speed (~8), measured
+/// ~31 per link for n = 32, 64 (the diagonal's 2 n included); 48 leaves a margin while
+/// the earlier form alone (~4 n^2) exceeds it from n = 32 on.
 constexpr long kLinearFlopsPerLink = 48;
 
 long mass_matrix_flops(const mbgen::Model& model) {
