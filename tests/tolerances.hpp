@@ -9,9 +9,9 @@ inline constexpr double kSymbolicVsReference = 1e-12;
 
 /// The emitted forward dynamics (world-frame CRBA, unpivoted L^T D L) against the
 /// runtime's (body-frame CRBA and RNEA, Eigen LLT), relative to 1 + |qdd|_inf: both
-/// are backward stable, so they differ by about n eps cond(M); cond(M) of the shipped
-/// models stays below ~1e4 at the test states (chinup14's light hand and slider
-/// bodies), giving ~14 * 2.2e-16 * 1e4 = 3e-11.
+/// are backward stable, so they differ by about eps cond(M). chinup14's cond(M) reaches
+/// 9.4e4 at random states (light hand and slider bodies), so eps cond ~ 2e-11; the
+/// largest difference seen there is 3.2e-12 (16 states), 30x below this limit.
 inline constexpr double kForwardDynamics = 1e-10;
 
 /// Closed-form balance on noise-free data: a few roundings of O(1..1000) N and N m
