@@ -7,6 +7,13 @@ namespace mbgen::tol {
 /// expression trees: only round-off separates them (relative).
 inline constexpr double kSymbolicVsReference = 1e-12;
 
+/// The emitted forward dynamics (world-frame CRBA, unpivoted L^T D L) against the
+/// runtime's (body-frame CRBA and RNEA, Eigen LLT), relative to 1 + |qdd|_inf: both
+/// are backward stable, so they differ by about eps cond(M). chinup14's cond(M) reaches
+/// 9.4e4 at random states (light hand and slider bodies), so eps cond ~ 2e-11; the
+/// largest difference seen there is 3.2e-12 (16 states), 30x below this limit.
+inline constexpr double kForwardDynamics = 1e-10;
+
 /// Closed-form balance on noise-free data: a few roundings of O(1..1000) N and N m
 /// terms (sums of ~10 products), so 1e-9 is ~1e4 ulp of the largest term.
 inline constexpr double kExactTol = 1e-9;
