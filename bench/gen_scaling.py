@@ -12,7 +12,8 @@ user + system CPU time and peak resident memory (ru_maxrss of that child, from
 os.wait4), and the emitted operation counts parsed from the banner's
 "Operation counts" lines. For the planar chains it also times the same work inside one
 process (bench/generate_inprocess.cpp: load, derive, CSE, emit in memory; no process start,
-library loading or file writes), which is what the SymPy comparison uses. It then times `g++ -O2 -c` of a tiny translation unit that
+library loading or file writes), and, with --eom, only what SymPy's KanesMethod forms
+(M and the bias V + G, derived and emitted as one C++ body): the SymPy comparison uses both. It then times `g++ -O2 -c` of a tiny translation unit that
 instantiates the four functions of chinup14 (and of chain32) with double.
 """
 import argparse
@@ -26,7 +27,7 @@ import sys
 import time
 
 RANDOM_URDF = "/work/shared/tools/random-urdf.py"
-CHAINS = [2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 32, 64, 128]
+CHAINS = [2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 32, 48, 64]  # mbgen generate takes at most 64 dof
 TREES = [4, 8, 16, 32, 64]
 INPROCESS_MAX = 32  # chains timed in-process too (for the SymPy table)
 INPROCESS_REPS = 7
@@ -114,6 +115,10 @@ def main():
             out = subprocess.run([args.inprocess, urdf, str(INPROCESS_REPS)], check=True, capture_output=True, text=True)
             timing = json.loads(out.stdout)
             row["inprocess_s"], row["inprocess_cpu_s"] = timing["seconds"], timing["cpu_seconds"]
+            out = subprocess.run([args.inprocess, urdf, str(INPROCESS_REPS), "--eom"], check=True, capture_output=True,
+                                 text=True)
+            timing = json.loads(out.stdout)
+            row["eom_inprocess_s"], row["eom_inprocess_cpu_s"] = timing["seconds"], timing["cpu_seconds"]
             print("gen_scaling: %-14s %3d dof  %.4f s in-process (%.4f s CPU)" % (
                 row["name"], n, statistics.median(row["inprocess_s"]), statistics.median(row["inprocess_cpu_s"])),
                 file=sys.stderr)

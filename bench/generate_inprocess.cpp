@@ -3,12 +3,19 @@
 // (no process start, no shared-library loading, no file writes). SymPy's side
 // (bench/sympy_kane.py) is timed the same way, inside its process after the
 // imports, so the two columns compare equal overheads.
-//   generate_inprocess URDF [REPS]
+//   generate_inprocess URDF [REPS] [--eom]
+// With --eom only the equations of motion SymPy's KanesMethod forms (M and the
+// bias V + G, i.e. minus the forcing) are derived and emitted as C++ (one body),
+// instead of every header.
 // prints one JSON object: {"model": STEM, "dof": n, "bytes": emitted, "seconds": [wall...],
 // "cpu_seconds": [process CPU time...]}
 // (STEM is the file stem, which the chains' names keep JSON-safe)
+#include "emit_cpp.hpp"
 #include "generate.hpp"
 #include "model_io.hpp"
+#include "newton_euler.hpp"
+#include "program.hpp"
+#include "sym_model.hpp"
 #include "templates.hpp"
 
 #include <fmt/format.h>
@@ -38,13 +45,14 @@ std::string json_list(const std::vector<double>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: generate_inprocess URDF [REPS]\n");
+  const bool eom = argc == 4 && std::string(argv[3]) == "--eom";
+  if (argc < 2 || argc > 4 || (argc == 4 && !eom)) {
+    std::fprintf(stderr, "usage: generate_inprocess URDF [REPS] [--eom]\n");
     return 2;
   }
   try {
     const std::filesystem::path path(argv[1]);
-    const int reps = argc == 3 ? std::stoi(argv[2]) : 5;
+    const int reps = argc >= 3 ? std::stoi(argv[2]) : 5;
     if (reps < 1) throw std::invalid_argument("REPS must be >= 1");
     std::vector<double> seconds, cpu_seconds;
     int dof = 0;
@@ -53,18 +61,28 @@ int main(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       const double cpu_start = process_cpu_seconds();
       const mbgen::Model model = mbgen::load_model(path.string());
-      mbgen::GenerateOptions g;
-      g.name = path.stem().string();
-      g.template_dir = mbgen::default_template_dir();
-      g.model_file_name = path.filename().string();
-      g.model_text = mbgen::read_text_file(path);
-      g.option_summary = "default subject, params numeric";
-      const std::vector<mbgen::GeneratedFile> files = mbgen::generate_headers(model, g);
+      bytes = 0;
+      if (eom) {
+        const mbgen::SymModel sm(model, mbgen::ParamMode::kNumeric);
+        mbgen::Program program;
+        const mbgen::Dynamics d = mbgen::derive_dynamics(sm, program);
+        std::vector<mbgen::Output> outputs;
+        for (std::size_t i = 0; i < d.mass_matrix.size(); ++i)
+          outputs.push_back({fmt::format("M[{}]", i), d.mass_matrix[i]});
+        for (std::size_t i = 0; i < d.bias.size(); ++i) outputs.push_back({fmt::format("h[{}]", i), d.bias[i]});
+        bytes = mbgen::emit_body(program, outputs).code.size();
+      } else {
+        mbgen::GenerateOptions g;
+        g.name = path.stem().string();
+        g.template_dir = mbgen::default_template_dir();
+        g.model_file_name = path.filename().string();
+        g.model_text = mbgen::read_text_file(path);
+        g.option_summary = "default subject, params numeric";
+        for (const mbgen::GeneratedFile& f : mbgen::generate_headers(model, g)) bytes += f.content.size();
+      }
       seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       cpu_seconds.push_back(process_cpu_seconds() - cpu_start);
       dof = static_cast<int>(model.coordinates.size());
-      bytes = 0;
-      for (const mbgen::GeneratedFile& f : files) bytes += f.content.size();
     }
     fmt::print("{{\"model\": \"{}\", \"dof\": {}, \"bytes\": {}, \"seconds\": [{}], \"cpu_seconds\": [{}]}}\n",
                path.stem().string(), dof, bytes, json_list(seconds), json_list(cpu_seconds));

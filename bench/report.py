@@ -194,32 +194,29 @@ def scaling(out, r):
     s = json.load(open(os.path.join(r, "sympy_kane.json")))
     chains = [row for row in g["generate"] if row["kind"] == "planar chain"]
     gen = {row["dof"]: statistics.median(row["wall_s"]) for row in chains}
-    ip_wall = {row["dof"]: statistics.median(row["inprocess_s"]) for row in chains if "inprocess_s" in row}
     ip_cpu = {row["dof"]: statistics.median(row["inprocess_cpu_s"]) for row in chains if "inprocess_cpu_s" in row}
+    eom_cpu = {row["dof"]: statistics.median(row["eom_inprocess_cpu_s"]) for row in chains if "eom_inprocess_cpu_s" in row}
     version = next((x["sympy"] for x in s if x.get("sympy")), "?")
-    out.append("\n### SymPy %s KanesMethod on the same planar chains (derivation only, no code generation)\n" % version)
-    out.append("Both sides are timed inside their process: SymPy after `import sympy` (frames, points, bodies, "
-               "`kanes_equations`, one run), mbgen's `generate_headers` after start-up (load the URDF, derive M, V, G, "
-               "ID, Kane's a, b, c, f and the kinematics, CSE, emit every header in memory; "
-               "bench/generate_inprocess.cpp, median of 7). The speed-up is on process CPU time, as the peer tables "
-               "use CPU time (the cores are shared); wall-time speed-ups and the whole `mbgen generate` process "
-               "(start-up, shared libraries, file writes; wall) are shown for reference.\n")
-    out.append("| N | SymPy CPU s | SymPy wall s | mbgen in-process CPU s | mbgen in-process wall s | speed-up (CPU) | "
-               "speed-up (wall) | whole `mbgen generate` process wall s |")
-    out.append("|---|---|---|---|---|---|---|---|")
+    out.append("\n### SymPy %s KanesMethod on the same planar chains\n" % version)
+    out.append("Both sides are timed inside their process, in CPU time (the cores are shared, as for the peer tables): "
+               "SymPy after `import sympy` (frames, points, bodies, `kanes_equations`: the mass matrix and the "
+               "forcing vector, no code generation; one run), mbgen after start-up (bench/generate_inprocess.cpp, "
+               "median of 7). \"EoM\" is the same equations: load the URDF, derive M and the bias V + G (minus the "
+               "forcing) and emit them as C++; the speed-up is SymPy / mbgen EoM. \"all headers\" is everything "
+               "`mbgen generate` emits (M, V, G, ID, bias, forward dynamics with its unrolled L^T D L, Kane's a, b, c, "
+               "f, every body's kinematics and Jacobians). The whole `mbgen generate` process (start-up, shared "
+               "libraries, file writes; wall) is shown for reference.\n")
+    out.append("| N | SymPy CPU s | mbgen EoM CPU s | speed-up (EoM) | mbgen all headers CPU s | SymPy / all headers | "
+               "whole `mbgen generate` process wall s |")
+    out.append("|---|---|---|---|---|---|---|")
     for x in s:
         n = x["n"]
-        cells = [str(n)]
-        if x["seconds"] is None:
-            cells += ["> %g (stopped)" % x["timeout"], "", f4(ip_cpu.get(n)), f4(ip_wall.get(n)), "", ""]
-        else:
-            sc = x.get("cpu_seconds")
-            cells += ["%.2f" % sc if sc else "?", "%.2f" % x["seconds"], f4(ip_cpu.get(n)), f4(ip_wall.get(n)),
-                      "%.0fx" % (sc / ip_cpu[n]) if sc and n in ip_cpu else "",
-                      "%.0fx" % (x["seconds"] / ip_wall[n]) if n in ip_wall else ""]
-        cells.append("%.3f" % gen[n] if n in gen else "?")
+        sc = x.get("cpu_seconds") if x["seconds"] is not None else None
+        cells = [str(n), "> %g (stopped)" % x["timeout"] if x["seconds"] is None else ("%.2f" % sc if sc else "?"),
+                 f4(eom_cpu.get(n)), "%.0fx" % (sc / eom_cpu[n]) if sc and n in eom_cpu else "",
+                 f4(ip_cpu.get(n)), "%.0fx" % (sc / ip_cpu[n]) if sc and n in ip_cpu else "",
+                 "%.3f" % gen[n] if n in gen else "?"]
         out.append("| " + " | ".join(cells) + " |")
-
 
 def f4(v):
     return "%.4f" % v if v is not None else "?"
@@ -265,16 +262,16 @@ def targets(out, r, variants):
     e = fit_exponent([c["dof"] for c in tail], [statistics.median(c["wall_s"]) for c in tail])
     trees = [row for row in g["generate"] if row["kind"] == "random 3D tree" and row["dof"] >= 16]
     et = fit_exponent([c["dof"] for c in trees], [statistics.median(c["wall_s"]) for c in trees])
-    out.append("| generation growth <= quadratic | log-log slope of wall time: chains n = 16..128: %.2f; 3D trees n = 16..64: %.2f | %s |" % (
-        e, et, "yes" if max(e, et) <= 2.0 else "**no**"))
+    out.append("| generation growth <= quadratic | log-log slope of wall time: chains n = 16..%d: %.2f; 3D trees n = 16..%d: %.2f | %s |" % (
+        max(c["dof"] for c in tail), e, max(c["dof"] for c in trees), et, "yes" if max(e, et) <= 2.0 else "**no**"))
+    eom_cpu = {c["dof"]: statistics.median(c["eom_inprocess_cpu_s"]) for c in chains if "eom_inprocess_cpu_s" in c}
     ip_cpu = {c["dof"]: statistics.median(c["inprocess_cpu_s"]) for c in chains if "inprocess_cpu_s" in c}
-    ip_wall = {c["dof"]: statistics.median(c["inprocess_s"]) for c in chains if "inprocess_s" in c}
-    sy = [(x["n"], x["cpu_seconds"] / ip_cpu[x["n"]]) for x in s
-          if x["seconds"] and x.get("cpu_seconds") and x["n"] >= 6 and x["n"] in ip_cpu]
-    sw = [(x["n"], x["seconds"] / ip_wall[x["n"]]) for x in s if x["seconds"] and x["n"] >= 6 and x["n"] in ip_wall]
+    cpu = [x for x in s if x["seconds"] and x.get("cpu_seconds") and x["n"] >= 6]
+    sy = [(x["n"], x["cpu_seconds"] / eom_cpu[x["n"]]) for x in cpu if x["n"] in eom_cpu]
+    sa = [(x["n"], x["cpu_seconds"] / ip_cpu[x["n"]]) for x in cpu if x["n"] in ip_cpu]
     if sy:
-        out.append("| >= 100x faster than SymPy for N >= 6 (in-process CPU time, both sides) | %s (wall: %s) | %s |" % (
-            ", ".join("N=%d: %.0fx" % p for p in sy), ", ".join("N=%d: %.0fx" % p for p in sw),
+        out.append("| >= 100x faster than SymPy for N >= 6 (same EoM, in-process CPU time) | %s (all headers: %s) | %s |" % (
+            ", ".join("N=%d: %.0fx" % p for p in sy), ", ".join("N=%d: %.0fx" % p for p in sa),
             "yes" if min(p[1] for p in sy) >= 100 else "**no**"))
     comp = statistics.median(g["compile"][0]["wall_s"])
     out.append("| chinup14 header compiles <= 10 s at -O2 | %.2f s | %s |" % (comp, "yes" if comp <= 10 else "**no**"))
