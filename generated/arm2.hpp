@@ -7,10 +7,10 @@
 //   inverse_dynamics: 13 add, 18 mul, 0 div, 4 trig, 0 sqrt
 //   bias: 8 add, 16 mul, 0 div, 4 trig, 0 sqrt
 //   forward_dynamics: 15 add, 27 mul, 1 div, 4 trig, 0 sqrt
-//   kane_a: 14 add, 20 mul, 0 div, 4 trig, 0 sqrt
-//   kane_b: 17 add, 29 mul, 0 div, 4 trig, 0 sqrt
+//   kane_a: 15 add, 24 mul, 0 div, 4 trig, 0 sqrt
+//   kane_b: 19 add, 34 mul, 0 div, 4 trig, 0 sqrt
 //   kane_c: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
-//   kane_f: 4 add, 6 mul, 0 div, 4 trig, 0 sqrt
+//   kane_f: 4 add, 8 mul, 0 div, 4 trig, 0 sqrt
 //   body_poses: 2 add, 4 mul, 0 div, 4 trig, 0 sqrt
 //   com_positions: 4 add, 8 mul, 0 div, 4 trig, 0 sqrt
 //   angular_velocities: 1 add, 0 mul, 0 div, 0 trig, 0 sqrt

@@ -7,10 +7,10 @@
 //   inverse_dynamics: 204 add, 311 mul, 0 div, 4 trig, 0 sqrt
 //   bias: 185 add, 295 mul, 0 div, 4 trig, 0 sqrt
 //   forward_dynamics: 321 add, 470 mul, 3 div, 4 trig, 0 sqrt
-//   kane_a: 320 add, 558 mul, 0 div, 6 trig, 0 sqrt
-//   kane_b: 431 add, 791 mul, 0 div, 6 trig, 0 sqrt
-//   kane_c: 252 add, 488 mul, 0 div, 6 trig, 0 sqrt
-//   kane_f: 64 add, 110 mul, 0 div, 6 trig, 0 sqrt
+//   kane_a: 294 add, 467 mul, 0 div, 6 trig, 0 sqrt
+//   kane_b: 465 add, 786 mul, 0 div, 6 trig, 0 sqrt
+//   kane_c: 228 add, 414 mul, 0 div, 6 trig, 0 sqrt
+//   kane_f: 60 add, 103 mul, 0 div, 6 trig, 0 sqrt
 //   body_poses: 48 add, 95 mul, 0 div, 6 trig, 0 sqrt
 //   com_positions: 64 add, 105 mul, 0 div, 6 trig, 0 sqrt
 //   angular_velocities: 14 add, 29 mul, 0 div, 4 trig, 0 sqrt

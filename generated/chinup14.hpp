@@ -7,10 +7,10 @@
 //   inverse_dynamics: 169 add, 209 mul, 0 div, 24 trig, 0 sqrt
 //   bias: 122 add, 180 mul, 0 div, 24 trig, 0 sqrt
 //   forward_dynamics: 773 add, 1146 mul, 11 div, 24 trig, 0 sqrt
-//   kane_a: 714 add, 853 mul, 0 div, 24 trig, 0 sqrt
-//   kane_b: 1087 add, 1381 mul, 0 div, 24 trig, 0 sqrt
+//   kane_a: 291 add, 324 mul, 0 div, 24 trig, 0 sqrt
+//   kane_b: 509 add, 578 mul, 0 div, 24 trig, 0 sqrt
 //   kane_c: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
-//   kane_f: 150 add, 120 mul, 0 div, 24 trig, 0 sqrt
+//   kane_f: 63 add, 97 mul, 0 div, 24 trig, 0 sqrt
 //   body_poses: 40 add, 62 mul, 0 div, 24 trig, 0 sqrt
 //   com_positions: 64 add, 86 mul, 0 div, 24 trig, 0 sqrt
 //   angular_velocities: 11 add, 0 mul, 0 div, 0 trig, 0 sqrt

@@ -7,10 +7,10 @@
 //   inverse_dynamics: 185 add, 260 mul, 0 div, 24 trig, 0 sqrt
 //   bias: 124 add, 203 mul, 0 div, 24 trig, 0 sqrt
 //   forward_dynamics: 819 add, 1094 mul, 14 div, 24 trig, 0 sqrt
-//   kane_a: 883 add, 857 mul, 0 div, 24 trig, 0 sqrt
-//   kane_b: 1095 add, 1365 mul, 0 div, 24 trig, 0 sqrt
+//   kane_a: 306 add, 320 mul, 0 div, 24 trig, 0 sqrt
+//   kane_b: 528 add, 522 mul, 0 div, 24 trig, 0 sqrt
 //   kane_c: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
-//   kane_f: 163 add, 195 mul, 0 div, 24 trig, 0 sqrt
+//   kane_f: 76 add, 98 mul, 0 div, 24 trig, 0 sqrt
 //   body_poses: 44 add, 66 mul, 0 div, 24 trig, 0 sqrt
 //   com_positions: 68 add, 90 mul, 0 div, 24 trig, 0 sqrt
 //   angular_velocities: 11 add, 0 mul, 0 div, 0 trig, 0 sqrt

@@ -7,10 +7,10 @@
 //   inverse_dynamics: 28 add, 39 mul, 0 div, 6 trig, 0 sqrt
 //   bias: 19 add, 34 mul, 0 div, 6 trig, 0 sqrt
 //   forward_dynamics: 41 add, 69 mul, 2 div, 6 trig, 0 sqrt
-//   kane_a: 36 add, 48 mul, 0 div, 6 trig, 0 sqrt
-//   kane_b: 49 add, 74 mul, 0 div, 6 trig, 0 sqrt
+//   kane_a: 34 add, 54 mul, 0 div, 6 trig, 0 sqrt
+//   kane_b: 51 add, 89 mul, 0 div, 6 trig, 0 sqrt
 //   kane_c: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
-//   kane_f: 12 add, 16 mul, 0 div, 6 trig, 0 sqrt
+//   kane_f: 10 add, 18 mul, 0 div, 6 trig, 0 sqrt
 //   body_poses: 6 add, 12 mul, 0 div, 6 trig, 0 sqrt
 //   com_positions: 10 add, 18 mul, 0 div, 6 trig, 0 sqrt
 //   angular_velocities: 2 add, 0 mul, 0 div, 0 trig, 0 sqrt

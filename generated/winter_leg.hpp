@@ -7,10 +7,10 @@
 //   inverse_dynamics: 57 add, 78 mul, 0 div, 6 trig, 0 sqrt
 //   bias: 35 add, 63 mul, 0 div, 6 trig, 0 sqrt
 //   forward_dynamics: 278 add, 366 mul, 9 div, 6 trig, 0 sqrt
-//   kane_a: 91 add, 131 mul, 0 div, 6 trig, 0 sqrt
-//   kane_b: 145 add, 230 mul, 0 div, 6 trig, 0 sqrt
+//   kane_a: 86 add, 109 mul, 0 div, 6 trig, 0 sqrt
+//   kane_b: 155 add, 198 mul, 0 div, 6 trig, 0 sqrt
 //   kane_c: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
-//   kane_f: 25 add, 40 mul, 0 div, 6 trig, 0 sqrt
+//   kane_f: 19 add, 31 mul, 0 div, 6 trig, 0 sqrt
 //   body_poses: 14 add, 16 mul, 0 div, 6 trig, 0 sqrt
 //   com_positions: 20 add, 22 mul, 0 div, 6 trig, 0 sqrt
 //   angular_velocities: 2 add, 0 mul, 0 div, 0 trig, 0 sqrt

@@ -315,7 +315,7 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   start = Clock::now();
   const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kAcceleration);
   const PartialVelocities pv = partial_velocities(sm, kin, program);
-  const Kane kane = kane_equations(sm, kin, pv, program);
+  const Kane kane = kane_equations(sm, kin, program);
   progress(fmt::format("kinematics and Kane: {} temporaries in all, {:.2f} s", program.temps().size(), seconds(start)));
   std::vector<FunctionSpec> specs{
       {"mass_matrix", "mass_matrix", "Joint-space mass matrix M(q) (composite rigid bodies).", {"q"},

@@ -99,7 +99,7 @@ PartialVelocities partial_velocities(const SymModel& sm, const Kinematics& kin, 
   return pv;
 }
 
-Kane kane_equations(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv, Program& program) {
+Kane kane_equations_per_body(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv, Program& program) {
   const Model& model = sm.model();
   const auto n = static_cast<std::size_t>(sm.dof());
   // terms of each entry, collected over the bodies and summed once
@@ -161,11 +161,132 @@ Kane kane_equations(const SymModel& sm, const Kinematics& kin, const PartialVelo
   return kane;
 }
 
+namespace {
+
+/// Mass moments of a subtree about the world origin, world axes: m, s = sum m x,
+/// sv = sum m v, Theta = sum (I + m (x.x 1 - x x^T)) (symmetric), Y = sum m x v^T and
+/// G = sum [omega]x I (I about each CoM; x, v, omega each body's CoM, CoM velocity and
+/// angular velocity).
+struct SubtreeMoments {
+  ex m = 0;
+  Vec3 s = sym::zero3(), sv = sym::zero3();
+  Mat3 theta{sym::zero3(), sym::zero3(), sym::zero3()}, y = theta, g = theta;
+};
+
+SubtreeMoments body_moments(const SymBody& body, const BodyPose& pose, const BodyMotion& velocity,
+                            Program& program) {
+  SubtreeMoments b;
+  if (is_massless(body)) return b;
+  const Vec3& x = pose.com;
+  const Vec3& v = velocity.com;
+  b.m = body.mass;
+  b.s = program.let(body.mass * x);
+  b.sv = program.let(body.mass * v);
+  const Mat3 inertia = world_inertia(pose.rotation, body.inertia, program);
+  const ex xx = program.let(body.mass * program.let(sym::dot(x, x)));
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = r; c < 3; ++c)
+      b.theta[r][c] = b.theta[c][r] = program.let(inertia[r][c] + (r == c ? xx : ex(0)) - b.s[r] * x[c]);
+    for (std::size_t c = 0; c < 3; ++c) b.y[r][c] = program.let(b.s[r] * v[c]);
+  }
+  // column c of [omega]x I is omega x (column c of I), and I is symmetric
+  for (std::size_t c = 0; c < 3; ++c) {
+    const Vec3 column = program.let(sym::cross(velocity.angular, inertia[c]));
+    for (std::size_t r = 0; r < 3; ++r) b.g[r][c] = column[r];
+  }
+  return b;
+}
+
+void accumulate(SubtreeMoments& into, const SubtreeMoments& from, Program& program) {
+  into.m = program.let(into.m + from.m);
+  into.s = program.let(into.s + from.s);
+  into.sv = program.let(into.sv + from.sv);
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = r; c < 3; ++c)
+      into.theta[r][c] = into.theta[c][r] = program.let(into.theta[r][c] + from.theta[r][c]);
+    into.y[r] = program.let(into.y[r] + from.y[r]);
+    into.g[r] = program.let(into.g[r] + from.g[r]);
+  }
+}
+
+Vec3 add3(const Vec3& a, const Vec3& b, const Vec3& c) { return a + b + c; }
+
+}  // namespace
+
+Kane kane_equations(const SymModel& sm, const Kinematics& kin, Program& program) {
+  const Model& model = sm.model();
+  const std::size_t nb = model.bodies.size();
+  const auto n = static_cast<std::size_t>(sm.dof());
+
+  std::vector<SubtreeMoments> sub(nb);
+  for (std::size_t k = 1; k < nb; ++k) sub[k] = body_moments(sm.bodies[k], kin.pose[k], kin.velocity[k], program);
+  // children come after their parents in joint order
+  for (std::size_t jj = model.joints.size(); jj-- > 0;) {
+    const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);
+    if (p != 0) accumulate(sub[p], sub[c], program);
+  }
+
+  // Per coordinate i, on the subtree S_i it moves: V_{k,i} = P_i x x_k + Q_i and
+  // omega_{k,i} = P_i; Vd_{k,i} = A_i x x_k + B_i x v_k + C_i and omegad_{k,i} = A_i.
+  std::vector<Vec3> P(n), Q(n), A(n), B(n), C(n);
+  // and its subtree's contractions with them
+  std::vector<Vec3> u(n), w(n), beta(n), mu(n), nu(n), g(n), gt(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto j = static_cast<std::size_t>(model.coordinates[i]);
+    const auto b = static_cast<std::size_t>(model.joints[j].child);
+    const Vec3& e = kin.joint_axis[j];
+    const Vec3 de = program.let(
+        sym::cross(kin.velocity[static_cast<std::size_t>(model.joints[j].parent)].angular, e));
+    if (model.joints[j].type == JointType::kRevolute) {
+      const Vec3& o = kin.pose[b].origin;
+      P[i] = B[i] = e;
+      A[i] = de;
+      Q[i] = program.let(sym::cross(o, e));
+      C[i] = program.let(sym::cross(o, de) + sym::cross(kin.velocity[b].origin, e));
+    } else {
+      P[i] = A[i] = B[i] = sym::zero3();
+      Q[i] = e;
+      C[i] = de;
+    }
+    const SubtreeMoments& m = sub[b];
+    const ex tr_y = program.let(m.y[0][0] + m.y[1][1] + m.y[2][2]);
+    u[i] = program.let(sym::mul(m.theta, P[i]) + sym::cross(m.s, Q[i]));
+    w[i] = program.let(sym::cross(P[i], m.s) + m.m * Q[i]);
+    beta[i] = program.let(tr_y * P[i] - sym::mul(m.y, P[i]) + sym::cross(m.sv, Q[i]));
+    mu[i] = program.let(
+        add3(sym::mul(m.theta, A[i]), tr_y * B[i] - sym::mul_transposed(m.y, B[i]), sym::cross(m.s, C[i])));
+    nu[i] = program.let(add3(sym::cross(A[i], m.s), sym::cross(B[i], m.sv), m.m * C[i]));
+    g[i] = program.let(sym::mul(m.g, P[i]));
+    gt[i] = program.let(sym::mul_transposed(m.g, P[i]));
+  }
+
+  Kane kane;
+  kane.n = sm.dof();
+  kane.a.assign(n * n, ex(0));
+  kane.b.assign(n * n, ex(0));
+  kane.c.assign(n * n, ex(0));
+  kane.f.assign(n, ex(0));
+  for (std::size_t d = 0; d < n; ++d) {
+    kane.f[d] = program.let(sym::dot(sm.gravity, w[d]));
+    // every coordinate s on the path from the root to d: S_d is what both move
+    const auto body = model.joints[static_cast<std::size_t>(model.coordinates[d])].child;
+    for (const PathCoordinate& pc : path_coordinates(model, body)) {
+      const std::size_t s = pc.coordinate;
+      kane.a[s * n + d] = kane.a[d * n + s] = program.let(sym::dot(P[s], u[d]) + sym::dot(Q[s], w[d]));
+      kane.b[d * n + s] = program.let(sym::dot(A[s], u[d]) + sym::dot(B[s], beta[d]) + sym::dot(C[s], w[d]));
+      kane.c[d * n + s] = program.let(sym::dot(P[s], gt[d]));
+      if (s == d) continue;
+      kane.b[s * n + d] = program.let(sym::dot(P[s], mu[d]) + sym::dot(Q[s], nu[d]));
+      kane.c[s * n + d] = program.let(sym::dot(P[s], g[d]));
+    }
+  }
+  return kane;
+}
+
 Kane derive_kane(const SymModel& sm, Program& program) {
   const std::vector<JointFrame> frames = joint_frames(sm, program);
   const Kinematics kin = derive_kinematics(sm, frames, program, KinematicsOrder::kVelocity);
-  const PartialVelocities pv = partial_velocities(sm, kin, program);
-  return kane_equations(sm, kin, pv, program);
+  return kane_equations(sm, kin, program);
 }
 
 }  // namespace mbgen

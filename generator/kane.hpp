@@ -60,13 +60,28 @@ struct Kane {
   std::vector<GiNaC::ex> f;  ///< generalized active force of gravity, n, of q
 };
 
-/// \brief Kane's matrices from given kinematics and partial velocities.
+/// \brief Kane's matrices, each entry in O(1) from moments accumulated over subtrees.
+/// \param kinematics: derive_kinematics(..., KinematicsOrder::kVelocity) or higher
+/// The partial velocities of coordinate i are affine in a body's CoM position x_k and
+/// velocity v_k over the subtree S_i that q_i moves: \f$\omega_{k,i} = P_i\f$,
+/// \f$V_{k,i} = P_i \times x_k + Q_i\f$, \f$\dot\omega_{k,i} = A_i\f$,
+/// \f$\dot V_{k,i} = A_i \times x_k + B_i \times v_k + C_i\f$ (revolute about e through o:
+/// P = B = e, Q = o x e, A = de/dt, C = o x A + v_o x e; prismatic: P = A = B = 0, Q = e, C = de/dt).
+/// So each sum over bodies of eqs 24-29 is a contraction with the subtree's moments about the
+/// world origin (m, sum m x, sum m v, the inertia Theta, sum m x v^T, sum [omega]x I), summed
+/// once from the leaves up; for i, j on one path the bodies moved by both are the deeper one's
+/// subtree. Equal to kane_equations_per_body to rounding; n^2 entries, O(n) moments.
 /// \return a, b, c (n x n) and f (n) as in the file comment, Program-bound
-Kane kane_equations(const SymModel& model, const Kinematics& kinematics, const PartialVelocities& partials,
-                    Program& program);
+Kane kane_equations(const SymModel& model, const Kinematics& kinematics, Program& program);
+
+/// \brief Kane's matrices as the report writes them: a sum over the bodies per entry.
+/// \return the same as kane_equations (O(n) terms per entry, so O(n^3) on a chain); the
+/// reference for its tests
+Kane kane_equations_per_body(const SymModel& model, const Kinematics& kinematics, const PartialVelocities& partials,
+                             Program& program);
 
 /// \brief Kane's method from scratch: joint frames, world kinematics to
-/// velocity level, partial velocities, then kane_equations.
+/// velocity level, then kane_equations.
 /// \param model: symbolic model, any tree with revolute, prismatic and fixed joints
 /// \param program: receives the temporaries
 /// \return \f$a\ddot q + (b + c)\dot q = f + \tau\f$

@@ -103,6 +103,40 @@ TEST(Kane, PlanarLegFootInertiaAboutTheAnkle) {
   EXPECT_NEAR(program.evaluate({kane.a[8]}, values)[0], m * l * l / 3, mbgen::tol::kSymbolicVsReference);
 }
 
+// kane_equations (subtree moments, O(1) per entry) and the report's per-body sums
+// (eqs 24-29) give the same a, b, c and f entry by entry, b and c separately.
+void expect_moments_equal_per_body_sums(const Model& model, mbgen::ParamMode mode, unsigned seed) {
+  const mbgen::SymModel sm(model, mode);
+  mbgen::Program program;
+  const auto frames = mbgen::joint_frames(sm, program);
+  const mbgen::Kinematics kin = mbgen::derive_kinematics(sm, frames, program, mbgen::KinematicsOrder::kVelocity);
+  const mbgen::Kane fast = mbgen::kane_equations(sm, kin, program);
+  const mbgen::Kane ref = mbgen::kane_equations_per_body(sm, kin, mbgen::partial_velocities(sm, kin, program), program);
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < 3; ++trial) {
+    mbgen::ValueMap values;
+    mbgen::test::bind(sm, mbgen::test::random_state(rng, sm.dof(), 2.0), values);
+    const std::pair<const char*, const std::vector<ex>*> pairs[][2] = {
+        {{"a", &fast.a}, {"a", &ref.a}}, {{"b", &fast.b}, {"b", &ref.b}},
+        {{"c", &fast.c}, {"c", &ref.c}}, {{"f", &fast.f}, {"f", &ref.f}}};
+    for (const auto& pair : pairs) {
+      const std::vector<double> got = program.evaluate(*pair[0].second, values),
+                                want = program.evaluate(*pair[1].second, values);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < got.size(); ++i)
+        expect_rel(got[i], want[i], std::string(pair[0].first) + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
+TEST(Kane, SubtreeMomentsEqualTheSumsOverBodies) {
+  for (unsigned seed = 60; seed <= 63; ++seed)
+    expect_moments_equal_per_body_sums(mbgen::test::random_tree(seed, 8, 0.4), mbgen::ParamMode::kNumeric, seed);
+  expect_moments_equal_per_body_sums(mbgen::test::random_tree(64, 8, 0.0), mbgen::ParamMode::kNumeric, 64);
+  expect_moments_equal_per_body_sums(mbgen::test::random_tree(65, 6, 0.4), mbgen::ParamMode::kSymbolic, 65);
+  expect_moments_equal_per_body_sums(mbgen::test::planar_leg(), mbgen::ParamMode::kSymbolic, 66);
+}
+
 // omega_k = sum_i omega_{k,i} qd_i and v_k = sum_i V_{k,i} qd_i; the derivatives
 // of omega_{k,i} and V_{k,i} by central differences along q(t) = q0 + v t + a t^2/2.
 void expect_consistent_partials(const Model& model, mbgen::ParamMode mode, unsigned seed) {

@@ -1,6 +1,7 @@
 // Targets of the emitted code's size (issue 8, "Benchmarks"), from the same
 // operation counts the header banners print: they fail when a derivation regresses.
 #include "emit_cpp.hpp"
+#include "kane.hpp"
 #include "newton_euler.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
@@ -37,6 +38,35 @@ TEST(OpCount, PlanarChainMassMatrixIsTwoNSquaredPlusLinear) {
     const long bound = 2L * n * n + kLinearFlopsPerLink * n;
     EXPECT_LE(flops, bound) << "n = " << n;
     RecordProperty(fmt::format("chain{}_mass_matrix_flops", n), std::to_string(flops));
+  }
+}
+
+long flops(const mbgen::Program& program, const std::vector<GiNaC::ex>& entries) {
+  std::vector<mbgen::Output> outputs;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (!entries[i].is_zero()) outputs.push_back({fmt::format("x[{}]", i), entries[i]});
+  const mbgen::OpCount ops = mbgen::emit_body(program, outputs).ops;
+  return ops.adds + ops.muls + ops.divs;
+}
+
+/// Kane's a, b on a planar chain: O(1) flops per entry once the subtrees' moments are
+/// summed (O(n)); measured b = 4 n^2 + 51 n at n = 64 (19660), where the sum over the bodies
+/// per entry (kane_equations_per_body) emitted 453k flops (1.7 n^3).
+constexpr long kKaneFlopsPerEntry = 5;
+constexpr long kKaneFlopsPerLink = 100;
+
+TEST(OpCount, PlanarChainKaneMatricesAreQuadratic) {
+  for (const int n : {2, 4, 8, 16, 32, 64}) {
+    const mbgen::Model chain = mbgen::test::planar_chain(static_cast<unsigned>(n), n);
+    const mbgen::SymModel sm(chain, mbgen::ParamMode::kNumeric);  // keeps a reference to chain
+    mbgen::Program program;
+    const mbgen::Kane kane = mbgen::derive_kane(sm, program);
+    const long bound = kKaneFlopsPerEntry * n * n + kKaneFlopsPerLink * n;
+    const long a = flops(program, kane.a), b = flops(program, kane.b);
+    EXPECT_LE(a, bound) << "a, n = " << n;
+    EXPECT_LE(b, bound) << "b, n = " << n;
+    RecordProperty(fmt::format("chain{}_kane_a_flops", n), std::to_string(a));
+    RecordProperty(fmt::format("chain{}_kane_b_flops", n), std::to_string(b));
   }
 }
 
