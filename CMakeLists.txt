@@ -46,6 +46,8 @@ set(MBGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mbgen)
 set(MBGEN_INSTALL_TEMPLATEDIR ${CMAKE_INSTALL_DATADIR}/mbgen/templates)
 set_property(GLOBAL PROPERTY MBGEN_TEMPLATES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/templates)
 include(MbgenAddModel)
+# MBGEN_SLEEF_FOUND, MBGEN_HOST_RUNS_AVX2: whether tests/ and bench/ also build a SLEEF variant
+include(MbgenSleef)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)

@@ -67,6 +67,21 @@ endif()
 target_link_libraries(peers_bench PRIVATE mbgen::core mbgen::generated mbgen_bench_models
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
+# chinup14 with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated under its own name
+# (the macro changes the inline functions) and built with -mavx2 in its own file; timed as
+# "Q/chinup14/mbgen_sleef" beside the default headers when SLEEF and AVX2 are available.
+if(MBGEN_SLEEF_FOUND AND MBGEN_HOST_RUNS_AVX2)
+  mbgen_add_model(mbgen_bench_chinup14_sleef MODEL ${PROJECT_SOURCE_DIR}/models/chinup14.yaml
+    NAME chinup14_sleef SLEEF)
+  add_library(mbgen_bench_sleef STATIC sleef_bench.cpp)
+  target_compile_options(mbgen_bench_sleef PRIVATE -mavx2)
+  target_link_libraries(mbgen_bench_sleef PRIVATE mbgen_bench_chinup14_sleef benchmark::benchmark mbgen_warnings)
+  target_link_libraries(peers_bench PRIVATE mbgen_bench_sleef)
+  target_compile_definitions(peers_bench PRIVATE MBGEN_BENCH_HAVE_SLEEF=1)
+else()
+  target_compile_definitions(peers_bench PRIVATE MBGEN_BENCH_HAVE_SLEEF=0)
+endif()
+
 # CI: the cross-check alone (every peer computes the same tau, M, V, G, FD), no timing.
 if(MBGEN_BUILD_TESTS)
   add_test(NAME peers_bench_crosscheck COMMAND peers_bench --benchmark_filter=^$)

@@ -20,6 +20,10 @@
 #define MBGEN_BENCH_HAVE_RNEA 0
 #endif
 
+#if MBGEN_BENCH_HAVE_SLEEF
+#include "sleef_bench.hpp"
+#endif
+
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
@@ -284,6 +288,34 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
 #endif
 }
 
+#if MBGEN_BENCH_HAVE_SLEEF
+/// chinup14 with SLEEF's sin/cos (sleef_bench.cpp): cross-checked against the default
+/// header at every state, then registered as "Q/chinup14/mbgen_sleef".
+void add_sleef(const Peers& p) {
+  using G = Generated_chinup14;
+  const std::size_t n = G::kDof;
+  std::vector<double> q, qd, qdd, tau;
+  for (std::size_t i = 0; i < kStates; ++i) {
+    q.insert(q.end(), p.states.q[i].data(), p.states.q[i].data() + n);
+    qd.insert(qd.end(), p.states.qd[i].data(), p.states.qd[i].data() + n);
+    qdd.insert(qdd.end(), p.states.qdd[i].data(), p.states.qdd[i].data() + n);
+    tau.insert(tau.end(), p.states.tau[i].data(), p.states.tau[i].data() + n);
+  }
+  for (std::size_t i = 0; i < kStates; ++i) {
+    const G::Vec qi = p.states.q[i], qdi = p.states.qd[i];
+    G::Vec id, fd;
+    G::Mat m;
+    sleef::evaluate("ID", &q[i * n], &qd[i * n], &qdd[i * n], id.data());
+    sleef::evaluate("M", &q[i * n], &qd[i * n], nullptr, m.data());
+    sleef::evaluate("FD", &q[i * n], &qd[i * n], &tau[i * n], fd.data());
+    compare("ID/chinup14/mbgen_sleef vs mbgen", id, G::inverse_dynamics(qi, qdi, p.states.qdd[i]));
+    compare("M/chinup14/mbgen_sleef vs mbgen", m, G::mass_matrix(qi));
+    compare("FD/chinup14/mbgen_sleef vs mbgen", fd, G::forward_dynamics(qi, qdi, p.states.tau[i]));
+  }
+  sleef::register_benchmarks(kStates, q.data(), qd.data(), qdd.data(), tau.data());
+}
+#endif
+
 Peers& peers_for(const std::string& path) {
   auto p = std::make_unique<Peers>();
   p->model = load_model(path);
@@ -302,6 +334,9 @@ void register_all() {
   Generated_chinup14_sym::params = parameters_from_model<mbgen::models::chinup14_sym::Parameters>(chinup.model);
   add_model<Generated_chinup14>("chinup14", "mbgen", chinup, true);
   add_model<Generated_chinup14_sym>("chinup14", "mbgen_sym", chinup, false);
+#if MBGEN_BENCH_HAVE_SLEEF
+  add_sleef(chinup);
+#endif
   add_model<Generated_chain2>("chain2", "mbgen", peers_for(chains + "/chain2.urdf"), true);
   add_model<Generated_chain4>("chain4", "mbgen", peers_for(chains + "/chain4.urdf"), true);
   add_model<Generated_chain8>("chain8", "mbgen", peers_for(chains + "/chain8.urdf"), true);

@@ -73,11 +73,11 @@ def ratio_tables(out, times, variant):
         peers = [p for p in PEERS if any("%s/%s/%s" % (q, m, p[0]) in times for m in MODELS)]
         head = "| model | mbgen ns (cv) | " + " | ".join("%s ns (cv) | ratio / speed-up" % p[1] for p in peers) + " |"
         for m in MODELS:
-            for impl in ("mbgen", "mbgen_sym"):
+            for impl, label in (("mbgen", ""), ("mbgen_sym", " (params symbolic)"), ("mbgen_sleef", " (SLEEF sin/cos)")):
                 mine = times.get("%s/%s/%s" % (q, m, impl))
                 if not mine:
                     continue
-                cells = [m + (" (params symbolic)" if impl == "mbgen_sym" else ""), cell(mine)]
+                cells = [m + label, cell(mine)]
                 for p, _ in peers:
                     other = times.get("%s/%s/%s" % (q, m, p))
                     cells += [cell(other), "%.3f / %.1fx" % (mine[0] / other[0], other[0] / mine[0])] if other else ["n/a", "n/a"]
@@ -151,17 +151,18 @@ def readme_summary(path, variants):
     rows = ["", "| chinup14, build | quantity | mbgen ns | vs KDL | vs MuJoCo (full pipeline) | vs mbgen numeric RNEA/CRBA |",
             "|---|---|---|---|---|---|"]
     for v, (_, t, _, _) in variants.items():
-        for q in ("ID", "M", "FD"):
-            mine = t.get("%s/chinup14/mbgen" % q)
-            if not mine:
-                continue
-            def speedup(peer):
-                other = t.get("%s/chinup14/%s" % (q, peer))
-                return "%.1fx" % (other[0] / mine[0]) if other else "n/a"
-            kdl = speedup("kdl")
-            if kdl == "n/a" and ("%s/chinup14/kdl_id_columns" % q) in t:
-                kdl = speedup("kdl_id_columns") + " (n KDL ID calls)"
-            rows.append("| %s | %s | %s | %s | %s | %s |" % (v, q, ns(mine[0]), kdl, speedup("mujoco"), speedup("rnea")))
+        for impl, label in (("mbgen", ""), ("mbgen_sleef", ", SLEEF sin/cos")):
+            for q in ("ID", "M", "FD"):
+                mine = t.get("%s/chinup14/%s" % (q, impl))
+                if not mine:
+                    continue
+                def speedup(peer):
+                    other = t.get("%s/chinup14/%s" % (q, peer))
+                    return "%.1fx" % (other[0] / mine[0]) if other else "n/a"
+                kdl = speedup("kdl")
+                if kdl == "n/a" and ("%s/chinup14/kdl_id_columns" % q) in t:
+                    kdl = speedup("kdl_id_columns") + " (n KDL ID calls)"
+                rows.append("| %s%s | %s | %s | %s | %s | %s |" % (v, label, q, ns(mine[0]), kdl, speedup("mujoco"), speedup("rnea")))
     rows.append("")
     rows.append("Speed-up = peer time / mbgen time, medians of CPU time in one run of `scripts/bench`; every peer's "
                 "result is cross-checked against mbgen's first. Details, all models, noise and generator scaling: "
@@ -246,6 +247,16 @@ def targets(out, r, variants):
             rn = sp(q, "rnea")
             out.append("| [%s] chinup14 %s >= 3x numeric RNEA | %s | %s |" % (
                 v, q, "%.1fx" % rn if rn else "runtime/mbgen/rnea.hpp not on this branch", ("yes" if rn >= 3 else "**no**") if rn else "pending"))
+        for impl, label in (("mbgen", "default headers"), ("mbgen_sleef", "MBGEN_USE_SLEEF")):
+            for q in ("ID", "M"):
+                mine = t.get("%s/chinup14/%s" % (q, impl))
+                peers = [t.get("%s/chinup14/%s" % (q, p)) for p in ("kdl", "kdl_id_columns", "mujoco", "rnea")]
+                peers = [p for p in peers if p]
+                if not mine or not peers:
+                    continue
+                worst = min(p[0] / mine[0] for p in peers)
+                out.append("| [%s] stretch: chinup14 %s >= 10x every peer (%s) | smallest speed-up %.1fx | %s |" % (
+                    v, q, label, worst, "yes" if worst >= 10 else "**no**"))
     chains = sorted((row for row in g["generate"] if row["kind"] == "planar chain"), key=lambda x: x["dof"])
     worst = max(flops(c["ops"]["inverse_dynamics"]) / c["dof"] for c in chains)
     out.append("| emitted ID <= 40 flops/dof, planar chains | max %.1f (trig not counted) | %s |" % (worst, "yes" if worst <= 40 else "**no**"))

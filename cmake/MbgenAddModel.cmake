@@ -1,5 +1,5 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
-#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>])
+#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>] [SLEEF])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
@@ -8,7 +8,12 @@
 # a template, the constraints file or the mbgen executable changes. <id>
 # defaults to the model file's stem; the other options are those of
 # `mbgen generate` (CONSTRAINTS is --constraints: <id>/constraints.hpp with
-# the constraint terms of that file, models/constraints.md).
+# the constraint terms of that file, models/constraints.md). SLEEF defines
+# MBGEN_USE_SLEEF for every target that links <target> and links SLEEF (Debian
+# libsleef-dev): the sin and cos of the joint angles are then computed four at a
+# time in code compiled with AVX2 (-mavx2, or -march=native on an AVX2 machine).
+# The macro changes the emitted inline functions, so every translation unit that
+# includes the headers must agree on it: set it on the target, as here.
 #
 # Needs the executable target mbgen::mbgen (the build tree's `mbgen`, or the
 # one imported by find_package(mbgen)) and the global property
@@ -16,7 +21,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -89,4 +94,12 @@ function(mbgen_add_model target)
   target_link_libraries(${target} INTERFACE Eigen3::Eigen)
   target_compile_features(${target} INTERFACE cxx_std_17)
   add_dependencies(${target} ${target}_headers)
+  if(arg_SLEEF)
+    if(NOT TARGET PkgConfig::SLEEF)
+      find_package(PkgConfig REQUIRED)
+      pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET GLOBAL sleef)
+    endif()
+    target_compile_definitions(${target} INTERFACE MBGEN_USE_SLEEF)
+    target_link_libraries(${target} INTERFACE PkgConfig::SLEEF)
+  endif()
 endfunction()

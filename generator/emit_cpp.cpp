@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -98,9 +99,11 @@ class Emitter {
       if (needed[i]) count(program_.temps()[i].definition);
     for (const Output& o : outputs) count(o.value);
 
+    emit_sincos_block(needed);
     for (std::size_t i = 0; i < needed.size(); ++i) {
       if (!needed[i]) continue;
       const Program::Temp& t = program_.temps()[i];
+      if (temp_names_.count(t.symbol)) continue;  // in the sincos block
       const std::string text = print(t.definition).text;
       const std::string name = t.fixed_name.empty() ? fmt::format("t{}", next_temp_++) : t.fixed_name;
       temp_names_.emplace(t.symbol, name);
@@ -113,6 +116,41 @@ class Emitter {
   }
 
  private:
+  // Named sin/cos temporaries (s3 = sin(q[3]), c3 = cos(q[3])) depend on nothing but
+  // their angle; where a function needs both of two or more angles they are computed
+  // first, together, by detail::sincos (model_info.hpp: SLEEF's vectorised sincos
+  // when MBGEN_USE_SLEEF is defined).
+  void emit_sincos_block(const std::vector<bool>& needed) {
+    struct Pair {
+      std::size_t sin = SIZE_MAX, cos = SIZE_MAX;
+    };
+    std::vector<std::pair<ex, Pair>> angles;  // in program order of first use
+    for (std::size_t i = 0; i < needed.size(); ++i) {
+      const Program::Temp& t = program_.temps()[i];
+      if (!needed[i] || t.fixed_name.empty() || !is_a<GiNaC::function>(t.definition)) continue;
+      const std::string f = GiNaC::ex_to<GiNaC::function>(t.definition).get_name();
+      if (f != "sin" && f != "cos") continue;
+      const ex& angle = t.definition.op(0);
+      auto at = std::find_if(angles.begin(), angles.end(), [&](const auto& a) { return a.first.is_equal(angle); });
+      if (at == angles.end()) at = angles.insert(angles.end(), {angle, Pair{}});
+      (f == "sin" ? at->second.sin : at->second.cos) = i;
+    }
+    angles.erase(std::remove_if(angles.begin(), angles.end(),
+                                [](const auto& a) { return a.second.sin == SIZE_MAX || a.second.cos == SIZE_MAX; }),
+                 angles.end());
+    if (angles.size() < 2) return;
+    std::string list;
+    for (const auto& a : angles) list += (list.empty() ? "" : ", ") + print(a.first).text;
+    body_.code += fmt::format("  const auto trig = detail::sincos<S, {}>({{{}}});\n", angles.size(), list);
+    for (std::size_t k = 0; k < angles.size(); ++k)
+      for (const auto& [which, index] : {std::pair{"sin", angles[k].second.sin}, std::pair{"cos", angles[k].second.cos}}) {
+        const Program::Temp& t = program_.temps()[index];
+        temp_names_.emplace(t.symbol, t.fixed_name);
+        body_.code += fmt::format("  const S {} = trig.{}[{}];\n", t.fixed_name, which, k);
+        ++body_.ops.trig;
+      }
+  }
+
   void mark(const ex& e, std::vector<bool>& needed) {
     if (is_a<GiNaC::symbol>(e)) {
       const int i = program_.index_of(e);

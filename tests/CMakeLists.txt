@@ -22,6 +22,20 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_arm2_fresh)
 mbgen_add_model(mbgen_arm3d_every_kind MODEL ${PROJECT_SOURCE_DIR}/models/arm3d.urdf NAME arm3d_every_kind
   CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/arm3d_every_kind.constraints.yaml)
 target_link_libraries(mbgen_tests PRIVATE mbgen_arm3d_every_kind)
+# SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF): chinup14 generated again under another
+# name (the macro changes the inline functions, so it must not share a namespace with
+# generated/chinup14) and compiled with -mavx2 in its own library; sleef_test compares
+# it with generated/chinup14. Needs SLEEF and a machine that runs AVX2 code.
+if(MBGEN_SLEEF_FOUND AND MBGEN_HOST_RUNS_AVX2)
+  mbgen_add_model(mbgen_chinup14_sleef MODEL ${PROJECT_SOURCE_DIR}/models/chinup14.yaml NAME chinup14_sleef SLEEF)
+  add_library(mbgen_sleef_functions STATIC sleef_functions.cpp)
+  target_compile_options(mbgen_sleef_functions PRIVATE -mavx2)
+  target_link_libraries(mbgen_sleef_functions PRIVATE mbgen_chinup14_sleef mbgen_warnings)
+  target_link_libraries(mbgen_tests PRIVATE mbgen_sleef_functions)
+  target_compile_definitions(mbgen_tests PRIVATE MBGEN_TEST_HAVE_SLEEF=1)
+else()
+  target_compile_definitions(mbgen_tests PRIVATE MBGEN_TEST_HAVE_SLEEF=0)
+endif()
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,

@@ -3,6 +3,11 @@
 
 namespace mbgen::tol {
 
+/// SLEEF's vectorised sin/cos (1.0-ulp, MBGEN_USE_SLEEF) against glibc's (< 1 ulp),
+/// absolute on values in [-1, 1]: each is within 2.2e-16 of the exact value; 1e-15 is
+/// a few ulp, while a wrong lane or a swapped sin and cos is O(1).
+inline constexpr double kVectorisedTrig = 1e-15;
+
 /// Two exact-arithmetic derivations evaluated in double through different
 /// expression trees: only round-off separates them (relative).
 inline constexpr double kSymbolicVsReference = 1e-12;
