@@ -1,5 +1,7 @@
 #include "forward_dynamics.hpp"
 
+#include <fmt/format.h>
+
 #include <map>
 #include <utility>
 
@@ -61,6 +63,83 @@ ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& sm, const std::vector
     qdd[k] = program.let(x);
   }
   return {qdd, d};
+}
+
+CoordinateTree coordinate_tree(const Model& model) {
+  CoordinateTree tree;
+  std::vector<int> position(model.coordinates.size(), -1);
+  for (const Joint& joint : model.joints) {
+    if (joint.coordinate < 0) continue;
+    // the nearest movable joint above this one, through fixed joints
+    int parent = -1;
+    for (int b = joint.parent; b != 0 && parent < 0;) {
+      const Joint& up = model.joints[static_cast<std::size_t>(model.bodies[static_cast<std::size_t>(b)].parent_joint)];
+      if (up.coordinate >= 0) parent = position[static_cast<std::size_t>(up.coordinate)];
+      b = up.parent;
+    }
+    position[static_cast<std::size_t>(joint.coordinate)] = static_cast<int>(tree.coordinate.size());
+    tree.coordinate.push_back(joint.coordinate);
+    tree.parent.push_back(parent);
+  }
+  for (std::size_t i = 0; i < tree.parent.size(); ++i) {
+    tree.row_start.push_back(static_cast<int>(tree.row.size()));
+    for (int j = static_cast<int>(i); j >= 0; j = tree.parent[static_cast<std::size_t>(j)]) tree.row.push_back(j);
+  }
+  tree.row_start.push_back(static_cast<int>(tree.row.size()));
+  return tree;
+}
+
+namespace {
+
+// number of ancestor coordinates of each tree position
+std::vector<long> depths(const CoordinateTree& tree) {
+  std::vector<long> depth;
+  for (const int p : tree.parent) depth.push_back(p < 0 ? 0 : depth[static_cast<std::size_t>(p)] + 1);
+  return depth;
+}
+
+}  // namespace
+
+long ltdl_update_count(const CoordinateTree& tree) {
+  const std::vector<long> depth = depths(tree);
+  long count = 0;
+  for (std::size_t k = 0; k < tree.parent.size(); ++k)
+    for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<std::size_t>(i)])
+      count += 1 + depth[static_cast<std::size_t>(i)];
+  return count;
+}
+
+ForwardDynamicsForm forward_dynamics_form(const Model& model) {
+  return ltdl_update_count(coordinate_tree(model)) <= kMaxUnrolledUpdates ? ForwardDynamicsForm::kUnrolled
+                                                                           : ForwardDynamicsForm::kLoop;
+}
+
+OpCount ltdl_loop_ops(const CoordinateTree& tree) {
+  const auto n = static_cast<long>(tree.parent.size());
+  long pairs = 0;
+  for (const long d : depths(tree)) pairs += d;
+  const long updates = ltdl_update_count(tree);
+  OpCount ops;
+  ops.divs = n;
+  ops.muls = pairs + updates + 2 * pairs + n;
+  ops.adds = updates + n + 2 * pairs;
+  return ops;
+}
+
+std::vector<Output> ltdl_loop_inputs(const CoordinateTree& tree, const std::vector<ex>& mass_matrix,
+                                     const std::vector<ex>& bias) {
+  const std::size_t n = tree.parent.size();
+  std::vector<Output> outputs;
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto row = static_cast<std::size_t>(tree.coordinate[a]);
+    for (auto t = static_cast<std::size_t>(tree.row_start[a]); t < static_cast<std::size_t>(tree.row_start[a + 1]); ++t) {
+      const auto col = static_cast<std::size_t>(tree.coordinate[static_cast<std::size_t>(tree.row[t])]);
+      outputs.push_back({fmt::format("m[{}]", t), mass_matrix[row * n + col]});
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a)
+    outputs.push_back({fmt::format("h[{}]", a), bias[static_cast<std::size_t>(tree.coordinate[a])]});
+  return outputs;
 }
 
 }  // namespace mbgen

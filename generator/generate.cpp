@@ -1,12 +1,8 @@
 #include "generate.hpp"
 
-#include "constraints.hpp"
 #include "csv.hpp"
-#include "forward_dynamics.hpp"
+#include "function_specs.hpp"
 #include "model_io.hpp"
-#include "kane.hpp"
-#include "kinematics.hpp"
-#include "newton_euler.hpp"
 #include "program.hpp"
 #include "templates.hpp"
 
@@ -23,34 +19,6 @@ namespace mbgen {
 
 namespace {
 
-// The shape of an emitted result: one Eigen matrix, or one per body in a
-// std::array (kBodies entries, body order of kBodyNames).
-struct Shape {
-  std::string rows;       ///< C++ constant: "kDof" or a number
-  std::string cols;
-  int n_rows = 0;
-  int n_cols = 0;
-  bool per_body = false;
-};
-
-// The precondition of the dynamics functions (templates/function.in).
-const char* const kDynamicsPre =
-    "Inputs are finite; for a model that passes validation M(q) is symmetric\n/// positive definite.";
-
-struct FunctionSpec {
-  std::string name;
-  std::string file;
-  std::string brief;
-  std::vector<std::string> inputs;  ///< subset of q, qd, qdd, t in signature order
-  std::string return_doc;
-  std::string result;               ///< local variable name
-  Shape shape;
-  std::vector<GiNaC::ex> values;    ///< row-major, body after body when per_body
-  std::string pre = kDynamicsPre;   ///< precondition in the doc block (function.in only)
-  std::vector<Output> extra = {};   ///< further outputs the template declares (forward dynamics: its pivots)
-  std::string template_file = {};   ///< instead of function.in / array_function.in
-};
-
 const std::map<std::string, std::string>& input_docs() {
   static const std::map<std::string, std::string> docs{
       {"q", "q: joint positions (rad or m), kDof"},
@@ -64,6 +32,16 @@ const std::map<std::string, std::string>& input_docs() {
 
 std::string ops_text(const OpCount& o) {
   return fmt::format("{} add, {} mul, {} div, {} trig, {} sqrt", o.adds, o.muls, o.divs, o.trig, o.sqrts);
+}
+
+// a function whose template does arithmetic of its own states both parts
+std::string ops_doc(const OpCount& body, const OpCount& in_template) {
+  if (in_template.total() == 0) return ops_text(body);
+  OpCount all = body;
+  all += in_template;
+  return fmt::format("{} in all, of which\n/// {} in the straight-line part and\n/// {} in the loops "
+                     "(counted for this tree)",
+                     ops_text(all), ops_text(body), ops_text(in_template));
 }
 
 // Model names are arbitrary text: in a string literal, quotes, backslashes
@@ -124,12 +102,15 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
             : in == "t" ? std::string("const std::enable_if_t<true, S>& t")  // not deduced: S from q, or double
                         : fmt::format("const Eigen::Matrix<S, kDof, 1>& {}", in);
     docs += (i ? "\n" : "") + std::string("/// \\param ") + input_docs().at(in);
-    if (!body.uses(in)) unused += fmt::format("  static_cast<void>({});\n", in);
+    const auto& own = spec.template_inputs;
+    if (!body.uses(in) && std::find(own.begin(), own.end(), in) == own.end())
+      unused += fmt::format("  static_cast<void>({});\n", in);
   }
   const std::string element = fmt::format("Eigen::Matrix<S, {}, {}>", spec.shape.rows, spec.shape.cols);
   std::map<std::string, std::string> values{
-      {"BRIEF", spec.brief}, {"PARAM_DOCS", docs}, {"RETURN_DOC", spec.return_doc}, {"OPS", ops_text(body.ops)},
-      {"NAME", spec.name}, {"ARGS", args}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
+      {"BRIEF", spec.brief}, {"PARAM_DOCS", docs}, {"RETURN_DOC", spec.return_doc},
+      {"OPS", ops_doc(body.ops, spec.template_ops)}, {"NAME", spec.name}, {"ARGS", args}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
+  values.insert(spec.template_values.begin(), spec.template_values.end());
   const std::string file =
       !spec.template_file.empty() ? spec.template_file : spec.shape.per_body ? "array_function.in" : "function.in";
   if (spec.shape.per_body) {
@@ -139,7 +120,9 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
     values.emplace("RESULT_TYPE", element);
     if (spec.template_file.empty()) values.emplace("PRE", spec.pre);  // a template of its own states its own
   }
-  return {spec.name, spec.file, body.ops, fill_template(tpl.at(file), values, file)};
+  OpCount ops = body.ops;
+  ops += spec.template_ops;
+  return {spec.name, spec.file, ops, fill_template(tpl.at(file), values, file)};
 }
 
 std::string parameters_block(const Model& model, const std::string& parameters_template) {
@@ -164,132 +147,6 @@ std::string parameters_block(const Model& model, const std::string& parameters_t
                        "parameters.in");
 }
 
-
-Shape vector_shape(int n) { return {"kDof", "1", n, 1, false}; }
-Shape matrix_shape(int n) { return {"kDof", "kDof", n, n, false}; }
-Shape body_shape(const std::string& rows, const std::string& cols, int r, int c) { return {rows, cols, r, c, true}; }
-
-const char* const kKaneConvention =
-    "\n/// Kane's equations \\f$a(q)\\,\\ddot q + b(q,\\dot q)\\,\\dot q + c(q,\\dot q)\\,\\dot q = f(q) + \\tau\\f$"
-    "\n/// (F + F* = 0 with F* = -(a qdd + b qd + c qd) and F = f + tau), so a = M,"
-    "\n/// (b + c) qd = V and f = -G of the Newton-Euler functions.";
-
-std::vector<FunctionSpec> kane_specs(const Kane& k) {
-  const int n = k.n;
-  return {
-      {"kane_a", "kane", std::string("Kane's generalized mass matrix a(q).") + kKaneConvention, {"q"},
-       "a, kDof x kDof, symmetric positive definite", "a", matrix_shape(n), k.a},
-      {"kane_b", "kane", std::string("Kane's b(q, qd): from the rates of the partial velocities.") + kKaneConvention,
-       {"q", "qd"}, "b, kDof x kDof", "b", matrix_shape(n), k.b},
-      {"kane_c", "kane", std::string("Kane's c(q, qd): the gyroscopic term.") + kKaneConvention, {"q", "qd"},
-       "c, kDof x kDof", "c", matrix_shape(n), k.c},
-      {"kane_f", "kane", std::string("Kane's generalized active force of gravity f(q).") + kKaneConvention, {"q"},
-       "f, kDof", "f", vector_shape(n), k.f}};
-}
-
-const char* const kConstraintConvention =
-    "\n/// Rows in the order of kConstraintNames: holonomic, \\f$\\Phi(q,t) = g(q) - s(t) = 0\\f$, or"
-    "\n/// velocity-level, \\f$B(q)\\,\\dot q = \\beta(t)\\f$ with \\f$\\Phi = 0\\f$, \\f$\\Phi_t = -\\beta\\f$,"
-    "\n/// \\f$\\Phi_{tt} = -\\dot\\beta\\f$ (kConstraintHolonomic), so that every row has"
-    "\n/// \\f$B\\dot q + \\Phi_t = 0\\f$ and \\f$B\\ddot q + \\dot B\\dot q + \\Phi_{tt} = 0\\f$."
-    "\n/// mbgen::constraint_rhs (mbgen/constrained.hpp) makes gamma of \\f$B\\ddot q = \\gamma\\f$ from them.";
-
-// Phi, B, Bdot qd and the time terms of the constraint rows (constraints.hpp)
-std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n) {
-  const int m = static_cast<int>(c.phi.size());
-  const Shape column{"kConstraints", "1", m, 1, false};
-  const auto brief = [](const char* what) { return std::string(what) + kConstraintConvention; };
-  const char* const pre = "Inputs are finite.";
-  return {
-      {"constraint_phi", "constraints", brief("Constraint residuals Phi(q, t), zero on the constraint manifold."),
-       {"q", "t"}, "Phi, kConstraints (m or rad; 0 in velocity rows)", "phi", column, c.phi, pre},
-      {"constraint_jacobian", "constraints",
-       brief("Constraint Jacobian B(q) = dPhi/dq; a velocity row holds its B(q) of B qd = beta(t)."), {"q"},
-       "B, kConstraints x kDof", "B", {"kConstraints", "kDof", m, n, false}, c.jacobian, pre},
-      {"constraint_bias", "constraints",
-       brief("Velocity-product term Bdot(q, qd) qd, the constraint acceleration B qdd would need at qdd = 0."),
-       {"q", "qd"}, "Bdot qd, kConstraints (m/s^2 or rad/s^2)", "bias", column, c.bias, pre},
-      {"constraint_phi_t", "constraints",
-       brief("Partial time derivative Phi_t(t) = dPhi/dt (B(q) does not depend on t)."), {"t"},
-       "Phi_t, kConstraints", "phi_t", column, c.phi_t, pre},
-      {"constraint_phi_tt", "constraints", brief("Second partial time derivative Phi_tt(t) = d2Phi/dt2."), {"t"},
-       "Phi_tt, kConstraints", "phi_tt", column, c.phi_tt, pre}};
-}
-
-// V + G in one function, and forward dynamics computing M and V + G in one body
-// (each sin and cos once) followed by the emitted L^T D L solve
-std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program) {
-  const int n = sm.dof();
-  std::vector<GiNaC::ex> tau;
-  for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
-  const ForwardDynamicsSolve fd = ltdl_forward_dynamics(sm, d.mass_matrix, d.bias, tau, program);
-  std::vector<Output> pivots;
-  for (int k = 0; k < n; ++k) pivots.push_back({fmt::format("pivot[{}]", k), fd.pivot[static_cast<std::size_t>(k)]});
-  return {
-      {"bias", "bias", "Bias forces h(q, qd) = V(q, qd) + G(q) in one pass (recursive Newton-Euler).", {"q", "qd"},
-       "h, kDof: tau = M(q) qdd + h(q, qd)", "h", vector_shape(n), d.bias},
-      {"forward_dynamics", "forward_dynamics",
-       "Forward dynamics qdd = M(q)^-1 (tau - V(q, qd) - G(q)): M and V + G in one body, then an\n"
-       "/// unpivoted L^T D L factorisation of M along the tree (no fill-in) and its solve, unrolled.",
-       {"q", "qd", "tau"}, "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd",
-       vector_shape(n), fd.qdd, kDynamicsPre, pivots, "forward_dynamics.in"}};
-}
-
-std::vector<GiNaC::ex> flatten(const std::vector<sym::Vec3>& per_body) {
-  std::vector<GiNaC::ex> v;
-  for (const sym::Vec3& x : per_body) v.insert(v.end(), x.begin(), x.end());
-  return v;
-}
-
-// world-frame kinematics of every body, with CoM and angular Jacobians
-// (the CoM Jacobians are Kane's partial velocities V_{k,i}, the angular ones omega_{k,i})
-std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv) {
-  const std::size_t nb = sm.model().bodies.size();
-  const int n = sm.dof();
-  std::vector<GiNaC::ex> poses, jcom, jw;
-  std::vector<sym::Vec3> com, w, v, alpha, a;
-  for (std::size_t b = 0; b < nb; ++b) {
-    const BodyPose& p = kin.pose[b];
-    for (int r = 0; r < 3; ++r) {
-      poses.insert(poses.end(), p.rotation[static_cast<std::size_t>(r)].begin(), p.rotation[static_cast<std::size_t>(r)].end());
-      poses.push_back(p.origin[static_cast<std::size_t>(r)]);
-    }
-    poses.insert(poses.end(), {0, 0, 0, 1});
-    com.push_back(p.com);
-    w.push_back(kin.velocity[b].angular);
-    v.push_back(kin.velocity[b].com);
-    alpha.push_back(kin.acceleration[b].angular);
-    a.push_back(kin.acceleration[b].com);
-    // J row-major 3 x n: entry (r, i) is component r of the partial velocity for q_i
-    for (std::size_t r = 0; r < 3; ++r)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
-        jcom.push_back(pv.v[b][i][r]);
-        jw.push_back(pv.omega[b][i][r]);
-      }
-  }
-  const Shape vec3 = body_shape("3", "1", 3, 1);
-  const Shape jac = body_shape("3", "kDof", 3, n);
-  return {
-      {"body_poses", "kinematics", "World pose of every body frame: x_world = T * [x_body; 1].", {"q"},
-       "T per body, 4 x 4 homogeneous transforms", "T", body_shape("4", "4", 4, 4), poses},
-      {"com_positions", "kinematics", "World position of every body's centre of mass.", {"q"}, "x per body, 3 (m)", "x",
-       vec3, flatten(com)},
-      {"angular_velocities", "kinematics", "Angular velocity of every body, world axes.", {"q", "qd"},
-       "omega per body, 3 (rad/s)", "omega", vec3, flatten(w)},
-      {"com_velocities", "kinematics", "Velocity of every body's centre of mass, world frame.", {"q", "qd"},
-       "v per body, 3 (m/s)", "v", vec3, flatten(v)},
-      {"angular_accelerations", "kinematics", "Angular acceleration of every body, world axes.", {"q", "qd", "qdd"},
-       "alpha per body, 3 (rad/s^2)", "alpha", vec3, flatten(alpha)},
-      {"com_accelerations", "kinematics", "Acceleration of every body's centre of mass, world frame.",
-       {"q", "qd", "qdd"}, "a per body, 3 (m/s^2)", "a", vec3, flatten(a)},
-      {"com_jacobians", "kinematics",
-       "Linear Jacobian of every body's centre of mass, world frame: v = J qd.\n/// The Jacobian of a point p "
-       "fixed in body k is J_k - [r]x Jw_k with r = R_k p + o_k - x_k\n/// (pose T_k = [R_k o_k], x_k its CoM, Jw_k "
-       "its angular Jacobian); mbgen/jacobian.hpp does this.",
-       {"q"}, "J per body, 3 x kDof", "J", jac, jcom},
-      {"angular_jacobians", "kinematics", "Angular Jacobian of every body, world axes: omega = Jw qd.", {"q"},
-       "Jw per body, 3 x kDof", "Jw", jac, jw}};
-}
 
 }  // namespace
 
@@ -443,7 +300,8 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   // templates, read once; their bytes go into the banner hash
   const std::vector<std::string> template_names{"umbrella.hpp.in", "model_info.hpp.in", "parameters.in",
                                                 "quantity.hpp.in", "function.in", "array_function.in",
-                                                "forward_dynamics.in"};
+                                                forward_dynamics_template(model)};
+  // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
   if (options.constraints.size() > 0)

@@ -1,0 +1,178 @@
+#include "function_specs.hpp"
+
+#include "forward_dynamics.hpp"
+
+#include <fmt/format.h>
+
+namespace mbgen {
+
+Shape vector_shape(int n) { return {"kDof", "1", n, 1, false}; }
+Shape matrix_shape(int n) { return {"kDof", "kDof", n, n, false}; }
+
+namespace {
+
+Shape body_shape(const std::string& rows, const std::string& cols, int r, int c) { return {rows, cols, r, c, true}; }
+
+const char* const kKaneConvention =
+    "\n/// Kane's equations \\f$a(q)\\,\\ddot q + b(q,\\dot q)\\,\\dot q + c(q,\\dot q)\\,\\dot q = f(q) + \\tau\\f$"
+    "\n/// (F + F* = 0 with F* = -(a qdd + b qd + c qd) and F = f + tau), so a = M,"
+    "\n/// (b + c) qd = V and f = -G of the Newton-Euler functions.";
+
+}  // namespace
+
+std::vector<FunctionSpec> kane_specs(const Kane& k) {
+  const int n = k.n;
+  return {
+      {"kane_a", "kane", std::string("Kane's generalized mass matrix a(q).") + kKaneConvention, {"q"},
+       "a, kDof x kDof, symmetric positive definite", "a", matrix_shape(n), k.a},
+      {"kane_b", "kane", std::string("Kane's b(q, qd): from the rates of the partial velocities.") + kKaneConvention,
+       {"q", "qd"}, "b, kDof x kDof", "b", matrix_shape(n), k.b},
+      {"kane_c", "kane", std::string("Kane's c(q, qd): the gyroscopic term.") + kKaneConvention, {"q", "qd"},
+       "c, kDof x kDof", "c", matrix_shape(n), k.c},
+      {"kane_f", "kane", std::string("Kane's generalized active force of gravity f(q).") + kKaneConvention, {"q"},
+       "f, kDof", "f", vector_shape(n), k.f}};
+}
+
+namespace {
+
+const char* const kConstraintConvention =
+    "\n/// Rows in the order of kConstraintNames: holonomic, \\f$\\Phi(q,t) = g(q) - s(t) = 0\\f$, or"
+    "\n/// velocity-level, \\f$B(q)\\,\\dot q = \\beta(t)\\f$ with \\f$\\Phi = 0\\f$, \\f$\\Phi_t = -\\beta\\f$,"
+    "\n/// \\f$\\Phi_{tt} = -\\dot\\beta\\f$ (kConstraintHolonomic), so that every row has"
+    "\n/// \\f$B\\dot q + \\Phi_t = 0\\f$ and \\f$B\\ddot q + \\dot B\\dot q + \\Phi_{tt} = 0\\f$."
+    "\n/// mbgen::constraint_rhs (mbgen/constrained.hpp) makes gamma of \\f$B\\ddot q = \\gamma\\f$ from them.";
+
+}  // namespace
+
+std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n) {
+  const int m = static_cast<int>(c.phi.size());
+  const Shape column{"kConstraints", "1", m, 1, false};
+  const auto brief = [](const char* what) { return std::string(what) + kConstraintConvention; };
+  const char* const pre = "Inputs are finite.";
+  return {
+      {"constraint_phi", "constraints", brief("Constraint residuals Phi(q, t), zero on the constraint manifold."),
+       {"q", "t"}, "Phi, kConstraints (m or rad; 0 in velocity rows)", "phi", column, c.phi, pre},
+      {"constraint_jacobian", "constraints",
+       brief("Constraint Jacobian B(q) = dPhi/dq; a velocity row holds its B(q) of B qd = beta(t)."), {"q"},
+       "B, kConstraints x kDof", "B", {"kConstraints", "kDof", m, n, false}, c.jacobian, pre},
+      {"constraint_bias", "constraints",
+       brief("Velocity-product term Bdot(q, qd) qd, the constraint acceleration B qdd would need at qdd = 0."),
+       {"q", "qd"}, "Bdot qd, kConstraints (m/s^2 or rad/s^2)", "bias", column, c.bias, pre},
+      {"constraint_phi_t", "constraints",
+       brief("Partial time derivative Phi_t(t) = dPhi/dt (B(q) does not depend on t)."), {"t"},
+       "Phi_t, kConstraints", "phi_t", column, c.phi_t, pre},
+      {"constraint_phi_tt", "constraints", brief("Second partial time derivative Phi_tt(t) = d2Phi/dt2."), {"t"},
+       "Phi_tt, kConstraints", "phi_tt", column, c.phi_tt, pre}};
+}
+
+namespace {
+
+const char* const kForwardDynamicsBrief =
+    "Forward dynamics qdd = M(q)^-1 (tau - V(q, qd) - G(q)): M and V + G in one body, then an\n"
+    "/// unpivoted L^T D L factorisation of M along the tree (no fill-in) and its solve, ";
+
+// integers for an array initialiser, 16 to a line
+std::string int_list(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i % 16 ? ", " : i ? ",\n      " : "\n      ") + std::to_string(v[i]);
+  return s;
+}
+
+std::vector<GiNaC::ex> flatten(const std::vector<sym::Vec3>& per_body) {
+  std::vector<GiNaC::ex> v;
+  for (const sym::Vec3& x : per_body) v.insert(v.end(), x.begin(), x.end());
+  return v;
+}
+
+}  // namespace
+
+std::string forward_dynamics_template(const Model& model) {
+  return forward_dynamics_form(model) == ForwardDynamicsForm::kUnrolled ? "forward_dynamics.in"
+                                                                         : "forward_dynamics_loop.in";
+}
+
+// V + G in one function, and forward dynamics computing M and V + G in one body
+// (each sin and cos once) followed by the L^T D L solve: emitted unrolled, or for
+// a large tree (forward_dynamics_form) as loops over its packed rows (forward_dynamics_loop.in)
+std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+  const int n = sm.dof();
+  std::vector<FunctionSpec> specs{
+      {"bias", "bias", "Bias forces h(q, qd) = V(q, qd) + G(q) in one pass (recursive Newton-Euler).", {"q", "qd"},
+       "h, kDof: tau = M(q) qdd + h(q, qd)", "h", vector_shape(n), d.bias},
+      {"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
+       "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd", vector_shape(n), {},
+       kDynamicsPre, {}, forward_dynamics_template(sm.model())}};
+  FunctionSpec& fd = specs.back();
+  if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+    const CoordinateTree tree = coordinate_tree(sm.model());
+    fd.brief += "as loops over the tree.";
+    fd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
+    fd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                          {"ROW_STARTS", int_list(tree.row_start)},
+                          {"ROWS", int_list(tree.row)},
+                          {"PACKED", std::to_string(tree.row.size())}};
+    fd.template_inputs = {"tau"};
+    fd.template_ops = ltdl_loop_ops(tree);
+    return specs;
+  }
+  std::vector<GiNaC::ex> tau;
+  for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
+  const ForwardDynamicsSolve solve = ltdl_forward_dynamics(sm, d.mass_matrix, d.bias, tau, program);
+  fd.brief += "unrolled.";
+  fd.values = solve.qdd;
+  for (int k = 0; k < n; ++k) fd.extra.push_back({fmt::format("pivot[{}]", k), solve.pivot[static_cast<std::size_t>(k)]});
+  return specs;
+}
+
+// world-frame kinematics of every body, with CoM and angular Jacobians
+// (the CoM Jacobians are Kane's partial velocities V_{k,i}, the angular ones omega_{k,i})
+std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv) {
+  const std::size_t nb = sm.model().bodies.size();
+  const int n = sm.dof();
+  std::vector<GiNaC::ex> poses, jcom, jw;
+  std::vector<sym::Vec3> com, w, v, alpha, a;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const BodyPose& p = kin.pose[b];
+    for (int r = 0; r < 3; ++r) {
+      poses.insert(poses.end(), p.rotation[static_cast<std::size_t>(r)].begin(), p.rotation[static_cast<std::size_t>(r)].end());
+      poses.push_back(p.origin[static_cast<std::size_t>(r)]);
+    }
+    poses.insert(poses.end(), {0, 0, 0, 1});
+    com.push_back(p.com);
+    w.push_back(kin.velocity[b].angular);
+    v.push_back(kin.velocity[b].com);
+    alpha.push_back(kin.acceleration[b].angular);
+    a.push_back(kin.acceleration[b].com);
+    // J row-major 3 x n: entry (r, i) is component r of the partial velocity for q_i
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+        jcom.push_back(pv.v[b][i][r]);
+        jw.push_back(pv.omega[b][i][r]);
+      }
+  }
+  const Shape vec3 = body_shape("3", "1", 3, 1);
+  const Shape jac = body_shape("3", "kDof", 3, n);
+  return {
+      {"body_poses", "kinematics", "World pose of every body frame: x_world = T * [x_body; 1].", {"q"},
+       "T per body, 4 x 4 homogeneous transforms", "T", body_shape("4", "4", 4, 4), poses},
+      {"com_positions", "kinematics", "World position of every body's centre of mass.", {"q"}, "x per body, 3 (m)", "x",
+       vec3, flatten(com)},
+      {"angular_velocities", "kinematics", "Angular velocity of every body, world axes.", {"q", "qd"},
+       "omega per body, 3 (rad/s)", "omega", vec3, flatten(w)},
+      {"com_velocities", "kinematics", "Velocity of every body's centre of mass, world frame.", {"q", "qd"},
+       "v per body, 3 (m/s)", "v", vec3, flatten(v)},
+      {"angular_accelerations", "kinematics", "Angular acceleration of every body, world axes.", {"q", "qd", "qdd"},
+       "alpha per body, 3 (rad/s^2)", "alpha", vec3, flatten(alpha)},
+      {"com_accelerations", "kinematics", "Acceleration of every body's centre of mass, world frame.",
+       {"q", "qd", "qdd"}, "a per body, 3 (m/s^2)", "a", vec3, flatten(a)},
+      {"com_jacobians", "kinematics",
+       "Linear Jacobian of every body's centre of mass, world frame: v = J qd.\n/// The Jacobian of a point p "
+       "fixed in body k is J_k - [r]x Jw_k with r = R_k p + o_k - x_k\n/// (pose T_k = [R_k o_k], x_k its CoM, Jw_k "
+       "its angular Jacobian); mbgen/jacobian.hpp does this.",
+       {"q"}, "J per body, 3 x kDof", "J", jac, jcom},
+      {"angular_jacobians", "kinematics", "Angular Jacobian of every body, world axes: omega = Jw qd.", {"q"},
+       "Jw per body, 3 x kDof", "Jw", jac, jw}};
+}
+
+
+}  // namespace mbgen

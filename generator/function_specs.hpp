@@ -1,0 +1,72 @@
+// The functions `mbgen generate` emits, as data: name, header, documentation,
+// inputs and the symbolic value of every result entry (generate.cpp turns them
+// into code through templates/).
+#pragma once
+
+#include "constraints.hpp"
+#include "emit_cpp.hpp"
+#include "kane.hpp"
+#include "kinematics.hpp"
+#include "newton_euler.hpp"
+#include "program.hpp"
+#include "sym_model.hpp"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mbgen {
+
+// The shape of an emitted result: one Eigen matrix, or one per body in a
+// std::array (kBodies entries, body order of kBodyNames).
+struct Shape {
+  std::string rows;       ///< C++ constant: "kDof" or a number
+  std::string cols;
+  int n_rows = 0;
+  int n_cols = 0;
+  bool per_body = false;
+};
+
+// The precondition of the dynamics functions (templates/function.in).
+inline const char* const kDynamicsPre =
+    "Inputs are finite; for a model that passes validation M(q) is symmetric\n/// positive definite.";
+
+struct FunctionSpec {
+  std::string name;
+  std::string file;
+  std::string brief;
+  std::vector<std::string> inputs;  ///< subset of q, qd, qdd, t in signature order
+  std::string return_doc;
+  std::string result;               ///< local variable name
+  Shape shape;
+  std::vector<GiNaC::ex> values;    ///< row-major, body after body when per_body
+  std::string pre = kDynamicsPre;   ///< precondition in the doc block (function.in only)
+  std::vector<Output> extra = {};   ///< further outputs the template declares (forward dynamics: its pivots)
+  std::string template_file = {};   ///< instead of function.in / array_function.in
+  std::map<std::string, std::string> template_values = {};  ///< its own placeholders
+  std::vector<std::string> template_inputs = {};            ///< inputs it reads itself (not in the body)
+  OpCount template_ops = {};  ///< arithmetic of its own code (the loop forward dynamics), exact
+};
+
+Shape vector_shape(int n);
+Shape matrix_shape(int n);
+
+/// Kane's a, b, c and f (kane.hpp).
+std::vector<FunctionSpec> kane_specs(const Kane& k);
+
+/// Phi, B, Bdot qd and the time terms of the constraint rows (constraints.hpp); n: dof.
+std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n);
+
+/// The template of forward_dynamics for this model: forward_dynamics.in or, when
+/// forward_dynamics_form picks the loop, forward_dynamics_loop.in.
+std::string forward_dynamics_template(const Model& model);
+
+/// bias (V + G) and forward_dynamics; the unrolled form adds its L^T D L to `program`.
+std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program);
+
+/// World-frame poses, CoM positions, velocities, accelerations and Jacobians of every body.
+std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv);
+
+}  // namespace mbgen
