@@ -22,6 +22,13 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_arm2_fresh)
 mbgen_add_model(mbgen_arm3d_every_kind MODEL ${PROJECT_SOURCE_DIR}/models/arm3d.urdf NAME arm3d_every_kind
   CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/arm3d_every_kind.constraints.yaml)
 target_link_libraries(mbgen_tests PRIVATE mbgen_arm3d_every_kind)
+# Models whose forward_dynamics is emitted as loops (forward_dynamics_form): the
+# benchmarks' 24-dof planar chain with symbolic parameters (so that a test can make
+# M indefinite) and a random 3D tree of 28 dof in shuffled coordinate order
+# (random-urdf.py, command in the file). generated_forward_dynamics_loop_test.
+mbgen_add_model(mbgen_chain24 MODEL models/planar_chain24.urdf NAME chain24 PARAMS symbolic)
+mbgen_add_model(mbgen_tree28 MODEL models/random_tree28.urdf NAME tree28)
+target_link_libraries(mbgen_tests PRIVATE mbgen_chain24 mbgen_tree28)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,
