@@ -2,7 +2,7 @@
 // an L^T D L factorisation of M that follows the tree (Featherstone, Rigid Body
 // Dynamics Algorithms, sec. 6.5): with parents before children there is no
 // fill-in, and the entries of L are non-zero only where M's are. Large trees
-// get the same factorisation as a loop over a parent array instead
+// get the same factorisation as loops over packed rows of M instead
 // (templates/forward_dynamics_loop.in), chosen by forward_dynamics_form.
 #pragma once
 
