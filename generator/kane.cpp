@@ -53,6 +53,17 @@ Mat3 world_inertia(const Mat3& r, const Mat3& inertia, Program& program) {
   return w;
 }
 
+Kane zero_kane(int dof) {
+  const auto n = static_cast<std::size_t>(dof);
+  Kane kane;
+  kane.n = dof;
+  kane.a.assign(n * n, ex(0));
+  kane.b.assign(n * n, ex(0));
+  kane.c.assign(n * n, ex(0));
+  kane.f.assign(n, ex(0));
+  return kane;
+}
+
 ex sum(std::vector<ex>& terms) {
   const ex s = GiNaC::add(terms);
   terms.clear();
@@ -144,12 +155,7 @@ Kane kane_equations_per_body(const SymModel& sm, const Kinematics& kin, const Pa
     }
   }
 
-  Kane kane;
-  kane.n = sm.dof();
-  kane.a.assign(n * n, ex(0));
-  kane.b.assign(n * n, ex(0));
-  kane.c.assign(n * n, ex(0));
-  kane.f.assign(n, ex(0));
+  Kane kane = zero_kane(sm.dof());
   for (std::size_t i = 0; i < n; ++i) {
     kane.f[i] = program.let(sum(tf[i]));
     for (std::size_t j = 0; j < n; ++j) {
@@ -260,12 +266,7 @@ Kane kane_equations(const SymModel& sm, const Kinematics& kin, Program& program)
     gt[i] = program.let(sym::mul_transposed(m.g, P[i]));
   }
 
-  Kane kane;
-  kane.n = sm.dof();
-  kane.a.assign(n * n, ex(0));
-  kane.b.assign(n * n, ex(0));
-  kane.c.assign(n * n, ex(0));
-  kane.f.assign(n, ex(0));
+  Kane kane = zero_kane(sm.dof());
   for (std::size_t d = 0; d < n; ++d) {
     kane.f[d] = program.let(sym::dot(sm.gravity, w[d]));
     // every coordinate s on the path from the root to d: S_d is what both move

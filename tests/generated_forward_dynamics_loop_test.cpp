@@ -2,6 +2,7 @@
 // which models above kMaxUnrolledUpdates get, against the runtime's numeric forward
 // dynamics (RNEA + CRBA + Eigen LLT) at seeded random states, and its all-NaN answer
 // when a pivot is not positive.
+#include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
@@ -61,31 +62,11 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kTestModels = fs::path(MBGEN_SOURCE_DIR) / "tests" / "models";
 
-template <int N>
-Eigen::Matrix<double, N, 1> vec(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
-}
-
-// `fd(q, qd, tau)` from the header; q, qd in [-2, 2] and tau in [-10, 10].
+// `fd(q, qd, tau)` from the header
 template <int N, class Fd>
 void expect_matches_runtime(const std::string& file, Fd fd, unsigned seed) {
-  const mbgen::Model model = mbgen::load_model((kTestModels / file).string());
-  ASSERT_EQ(model.dof(), N);
-  std::mt19937 rng(seed);
-  double worst = 0.0;
-  for (int trial = 0; trial < 20; ++trial) {
-    const mbgen::test::State s = mbgen::test::random_state(rng, N, 2.0);
-    const Eigen::Matrix<double, N, 1> q = vec<N>(s.q), qd = vec<N>(s.qd), tau = 5.0 * vec<N>(s.qdd);
-    const auto ref = mbgen::forward_dynamics(model, q, qd, tau);
-    ASSERT_TRUE(ref.ok()) << file << ": " << mbgen::describe(ref.status);
-    const Eigen::Matrix<double, N, 1> qdd = fd(q, qd, tau);
-    const double err = (qdd - ref.qdd).template lpNorm<Eigen::Infinity>() / (1.0 + ref.qdd.template lpNorm<Eigen::Infinity>());
-    worst = std::max(worst, err);
-    EXPECT_LT(err, mbgen::tol::kForwardDynamics) << file << " trial " << trial;
-  }
-  std::ostringstream worst_text;
-  worst_text << std::scientific << worst;
-  testing::Test::RecordProperty(file + "_worst_relative_error", worst_text.str());
+  mbgen::test::expect_forward_dynamics_matches_runtime<N>((kTestModels / file).string(), file, fd, seed,
+                                                          [](const mbgen::Model&, const auto&, const auto&, int) {});
 }
 
 TEST(GeneratedForwardDynamicsLoop, PlanarChainMatchesRuntime) {

@@ -1,6 +1,7 @@
 // The emitted forward_dynamics (M and V + G in one body, then an unrolled
 // L^T D L solve) and bias of every shipped model against the runtime's numeric
 // forward dynamics (RNEA + CRBA + Eigen LLT) at seeded random states.
+#include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
@@ -27,33 +28,17 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kModels = fs::path(MBGEN_SOURCE_DIR) / "models";
 
-template <int N>
-Eigen::Matrix<double, N, 1> vec(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
-}
-
-// `fd(q, qd, tau)` and `bias(q, qd)` from the header; tau random in [-10, 10].
+// `fd(q, qd, tau)` and `bias(q, qd)` from the header
 template <int N, class Fd, class Bias>
 void expect_matches_runtime(const std::string& file, Fd fd, Bias bias, unsigned seed) {
-  const mbgen::Model model = mbgen::load_model((kModels / file).string());
-  ASSERT_EQ(model.dof(), N);
-  std::mt19937 rng(seed);
-  double worst = 0.0;
-  for (int trial = 0; trial < 20; ++trial) {
-    const mbgen::test::State s = mbgen::test::random_state(rng, N, 2.0);
-    const Eigen::Matrix<double, N, 1> q = vec<N>(s.q), qd = vec<N>(s.qd), tau = 5.0 * vec<N>(s.qdd);
-    const auto ref = mbgen::forward_dynamics(model, q, qd, tau);
-    ASSERT_TRUE(ref.ok()) << file << ": " << mbgen::describe(ref.status);
-    const Eigen::Matrix<double, N, 1> qdd = fd(q, qd, tau);
-    const double err = (qdd - ref.qdd).template lpNorm<Eigen::Infinity>() / (1.0 + ref.qdd.template lpNorm<Eigen::Infinity>());
-    worst = std::max(worst, err);
-    EXPECT_LT(err, mbgen::tol::kForwardDynamics) << file << " trial " << trial;
-    const Eigen::VectorXd h = mbgen::inverse_dynamics(model, q, qd, Eigen::VectorXd::Zero(N));
-    EXPECT_LT((bias(q, qd) - h).template lpNorm<Eigen::Infinity>(),
-              mbgen::tol::kSymbolicVsReference * (1.0 + h.template lpNorm<Eigen::Infinity>()))
-        << file << " bias, trial " << trial;
-  }
-  testing::Test::RecordProperty(file + "_worst_relative_error", std::to_string(worst));
+  mbgen::test::expect_forward_dynamics_matches_runtime<N>(
+      (kModels / file).string(), file, fd, seed,
+      [&](const mbgen::Model& model, const auto& q, const auto& qd, int trial) {
+        const Eigen::VectorXd h = mbgen::inverse_dynamics(model, q, qd, Eigen::VectorXd::Zero(N));
+        EXPECT_LT((bias(q, qd) - h).template lpNorm<Eigen::Infinity>(),
+                  mbgen::tol::kSymbolicVsReference * (1.0 + h.template lpNorm<Eigen::Infinity>()))
+            << file << " bias, trial " << trial;
+      });
 }
 
 #define MBGEN_FD(ns)                                                                      \
