@@ -169,32 +169,23 @@ Kane kane_equations_per_body(const SymModel& sm, const Kinematics& kin, const Pa
 
 namespace {
 
-/// Mass moments of a subtree about the world origin, world axes: m, s = sum m x,
-/// sv = sum m v, Theta = sum (I + m (x.x 1 - x x^T)) (symmetric), Y = sum m x v^T and
-/// G = sum [omega]x I (I about each CoM; x, v, omega each body's CoM, CoM velocity and
-/// angular velocity).
-struct SubtreeMoments {
-  ex m = 0;
-  Vec3 s = sym::zero3(), sv = sym::zero3();
-  Mat3 theta{sym::zero3(), sym::zero3(), sym::zero3()}, y = theta, g = theta;
+/// The velocity moments of a subtree about the world origin, world axes, beside its
+/// mass, first moment and inertia (SubtreeInertia): sv = sum m v, Y = sum m x v^T and
+/// G = sum [omega]x I (x, v, omega each body's CoM, CoM velocity and angular velocity,
+/// I its inertia about the CoM).
+struct VelocityMoments {
+  Vec3 sv = sym::zero3();
+  Mat3 y{sym::zero3(), sym::zero3(), sym::zero3()}, g = y;
 };
 
-SubtreeMoments body_moments(const SymBody& body, const BodyPose& pose, const BodyMotion& velocity,
-                            Program& program) {
-  SubtreeMoments b;
-  if (is_massless(body)) return b;
-  const Vec3& x = pose.com;
-  const Vec3& v = velocity.com;
-  b.m = body.mass;
-  b.s = program.let(body.mass * x);
-  b.sv = program.let(body.mass * v);
+VelocityMoments body_velocity_moments(const SymBody& body, const BodyPose& pose, const BodyMotion& velocity,
+                                      Program& program) {
+  VelocityMoments b;
+  const Vec3 first_moment = program.let(body.mass * pose.com);  // SubtreeInertia's own, shared
+  b.sv = program.let(body.mass * velocity.com);
   const Mat3 inertia = world_inertia(pose.rotation, body.inertia, program);
-  const ex xx = program.let(body.mass * program.let(sym::dot(x, x)));
-  for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t c = r; c < 3; ++c)
-      b.theta[r][c] = b.theta[c][r] = program.let(inertia[r][c] + (r == c ? xx : ex(0)) - b.s[r] * x[c]);
-    for (std::size_t c = 0; c < 3; ++c) b.y[r][c] = program.let(b.s[r] * v[c]);
-  }
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) b.y[r][c] = program.let(first_moment[r] * velocity.com[c]);
   // column c of [omega]x I is omega x (column c of I), and I is symmetric
   for (std::size_t c = 0; c < 3; ++c) {
     const Vec3 column = program.let(sym::cross(velocity.angular, inertia[c]));
@@ -203,19 +194,13 @@ SubtreeMoments body_moments(const SymBody& body, const BodyPose& pose, const Bod
   return b;
 }
 
-void accumulate(SubtreeMoments& into, const SubtreeMoments& from, Program& program) {
-  into.m = program.let(into.m + from.m);
-  into.s = program.let(into.s + from.s);
+void accumulate(VelocityMoments& into, const VelocityMoments& from, Program& program) {
   into.sv = program.let(into.sv + from.sv);
   for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t c = r; c < 3; ++c)
-      into.theta[r][c] = into.theta[c][r] = program.let(into.theta[r][c] + from.theta[r][c]);
     into.y[r] = program.let(into.y[r] + from.y[r]);
     into.g[r] = program.let(into.g[r] + from.g[r]);
   }
 }
-
-Vec3 add3(const Vec3& a, const Vec3& b, const Vec3& c) { return a + b + c; }
 
 }  // namespace
 
@@ -224,12 +209,14 @@ Kane kane_equations(const SymModel& sm, const Kinematics& kin, Program& program)
   const std::size_t nb = model.bodies.size();
   const auto n = static_cast<std::size_t>(sm.dof());
 
-  std::vector<SubtreeMoments> sub(nb);
-  for (std::size_t k = 1; k < nb; ++k) sub[k] = body_moments(sm.bodies[k], kin.pose[k], kin.velocity[k], program);
+  const SubtreeInertia sub = subtree_inertia_world(sm, kin, program);
+  std::vector<VelocityMoments> vel(nb);
+  for (std::size_t k = 1; k < nb; ++k)
+    vel[k] = body_velocity_moments(sm.bodies[k], kin.pose[k], kin.velocity[k], program);
   // children come after their parents in joint order
   for (std::size_t jj = model.joints.size(); jj-- > 0;) {
     const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);
-    if (p != 0) accumulate(sub[p], sub[c], program);
+    if (p != 0) accumulate(vel[p], vel[c], program);
   }
 
   // Per coordinate i, on the subtree S_i it moves: V_{k,i} = P_i x x_k + Q_i and
@@ -254,16 +241,18 @@ Kane kane_equations(const SymModel& sm, const Kinematics& kin, Program& program)
       Q[i] = e;
       C[i] = de;
     }
-    const SubtreeMoments& m = sub[b];
-    const ex tr_y = program.let(m.y[0][0] + m.y[1][1] + m.y[2][2]);
-    u[i] = program.let(sym::mul(m.theta, P[i]) + sym::cross(m.s, Q[i]));
-    w[i] = program.let(sym::cross(P[i], m.s) + m.m * Q[i]);
-    beta[i] = program.let(tr_y * P[i] - sym::mul(m.y, P[i]) + sym::cross(m.sv, Q[i]));
-    mu[i] = program.let(
-        add3(sym::mul(m.theta, A[i]), tr_y * B[i] - sym::mul_transposed(m.y, B[i]), sym::cross(m.s, C[i])));
-    nu[i] = program.let(add3(sym::cross(A[i], m.s), sym::cross(B[i], m.sv), m.m * C[i]));
-    g[i] = program.let(sym::mul(m.g, P[i]));
-    gt[i] = program.let(sym::mul_transposed(m.g, P[i]));
+    const ex& m = sub.mass[b];
+    const Vec3& s = sub.first_moment[b];
+    const Mat3& theta = sub.inertia[b];
+    const VelocityMoments& v = vel[b];
+    const ex tr_y = program.let(v.y[0][0] + v.y[1][1] + v.y[2][2]);
+    u[i] = program.let(sym::mul(theta, P[i]) + sym::cross(s, Q[i]));
+    w[i] = program.let(sym::cross(P[i], s) + m * Q[i]);
+    beta[i] = program.let(tr_y * P[i] - sym::mul(v.y, P[i]) + sym::cross(v.sv, Q[i]));
+    mu[i] = program.let(sym::mul(theta, A[i]) + (tr_y * B[i] - sym::mul_transposed(v.y, B[i])) + sym::cross(s, C[i]));
+    nu[i] = program.let(sym::cross(A[i], s) + sym::cross(B[i], v.sv) + m * C[i]);
+    g[i] = program.let(sym::mul(v.g, P[i]));
+    gt[i] = program.let(sym::mul_transposed(v.g, P[i]));
   }
 
   Kane kane = zero_kane(sm.dof());

@@ -123,4 +123,39 @@ std::vector<ex> point_jacobian(const SymModel& sm, const Kinematics& kin, Progra
   return jac;
 }
 
+SubtreeInertia subtree_inertia_world(const SymModel& sm, const Kinematics& kin, Program& program) {
+  const Model& model = sm.model();
+  const std::size_t nb = model.bodies.size();
+  SubtreeInertia sub{std::vector<ex>(nb, ex(0)), std::vector<Vec3>(nb, sym::zero3()),
+                     std::vector<Mat3>(nb, Mat3{sym::zero3(), sym::zero3(), sym::zero3()})};
+  std::vector<ex>& m = sub.mass;
+  std::vector<Vec3>& h = sub.first_moment;
+  std::vector<Mat3>& inertia = sub.inertia;
+  // each body's own (symmetric: the upper triangle is computed and mirrored)
+  for (std::size_t b = 1; b < nb; ++b) {
+    const SymBody& body = sm.bodies[b];
+    const Mat3& r = kin.pose[b].rotation;
+    const Vec3& c = kin.pose[b].com;
+    m[b] = body.mass;
+    h[b] = program.let(body.mass * c);
+    const Mat3 ri = program.let(sym::mul(r, body.inertia));
+    const ex hc = program.let(body.mass * program.let(sym::dot(c, c)));
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t k = i; k < 3; ++k) {
+        const ex rotated = program.let(sym::dot(ri[i], r[k]));
+        inertia[b][i][k] = inertia[b][k][i] = program.let(rotated + (i == k ? hc : ex(0)) - h[b][i] * c[k]);
+      }
+  }
+  // summed over each subtree: children come after their parents in joint order
+  for (std::size_t jj = model.joints.size(); jj-- > 0;) {
+    const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);
+    if (p == 0) continue;
+    m[p] = program.let(m[p] + m[c]);
+    h[p] = program.let(h[p] + h[c]);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t k = i; k < 3; ++k) inertia[p][i][k] = inertia[p][k][i] = program.let(inertia[p][i][k] + inertia[c][i][k]);
+  }
+  return sub;
+}
+
 }  // namespace mbgen

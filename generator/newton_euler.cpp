@@ -136,38 +136,13 @@ std::vector<ex> newton_euler(const SymModel& sm, const std::vector<JointFrame>& 
 // per entry one 6-vector dot product, on parallel hinge axes two products.
 std::vector<ex> composite_rigid_body_world(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
   const Model& model = sm.model();
-  const std::size_t nb = model.bodies.size();
   const auto n = static_cast<std::size_t>(sm.dof());
   const Kinematics kin = derive_kinematics(sm, frames, program, KinematicsOrder::kPose);
 
-  // each body's mass, first moment h = m c and inertia about the world origin,
-  // world axes (symmetric: the upper triangle is computed and mirrored)
-  std::vector<ex> m(nb, ex(0));
-  std::vector<Vec3> h(nb, sym::zero3());
-  std::vector<Mat3> inertia(nb, Mat3{sym::zero3(), sym::zero3(), sym::zero3()});
-  for (std::size_t b = 1; b < nb; ++b) {
-    const SymBody& body = sm.bodies[b];
-    const Mat3& r = kin.pose[b].rotation;
-    const Vec3& c = kin.pose[b].com;
-    m[b] = body.mass;
-    h[b] = program.let(body.mass * c);
-    const Mat3 ri = program.let(sym::mul(r, body.inertia));
-    const ex hc = program.let(body.mass * program.let(sym::dot(c, c)));
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t k = i; k < 3; ++k) {
-        const ex rotated = program.let(sym::dot(ri[i], r[k]));
-        inertia[b][i][k] = inertia[b][k][i] = program.let(rotated + (i == k ? hc : ex(0)) - h[b][i] * c[k]);
-      }
-  }
-  // summed over each subtree: children come after their parents in joint order
-  for (std::size_t jj = model.joints.size(); jj-- > 0;) {
-    const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);
-    if (p == 0) continue;
-    m[p] = program.let(m[p] + m[c]);
-    h[p] = program.let(h[p] + h[c]);
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t k = i; k < 3; ++k) inertia[p][i][k] = inertia[p][k][i] = program.let(inertia[p][i][k] + inertia[c][i][k]);
-  }
+  const SubtreeInertia sub = subtree_inertia_world(sm, kin, program);
+  const std::vector<ex>& m = sub.mass;
+  const std::vector<Vec3>& h = sub.first_moment;
+  const std::vector<Mat3>& inertia = sub.inertia;
 
   // per coordinate: its motion S = (omega, v of the point at the origin) and the
   // momentum I S of the subtree it moves, f linear and n about the origin
