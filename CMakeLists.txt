@@ -40,24 +40,41 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(mbgen_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
 endif()
 
-# mbgen_add_model() and the templates it passes to `mbgen generate`.
+# mbgen_add_model() and the templates it passes to `mbgen generate`. In this
+# build it runs mbgen-generator (generator/: the verbs without the studies), so
+# that the studies can be compiled against headers generated from models/.
 include(GNUInstallDirs)
 set(MBGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mbgen)
-set(MBGEN_INSTALL_TEMPLATEDIR ${CMAKE_INSTALL_DATADIR}/mbgen/templates)
+set(MBGEN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/mbgen)
+set(MBGEN_INSTALL_TEMPLATEDIR ${MBGEN_INSTALL_DATADIR}/templates)
 set_property(GLOBAL PROPERTY MBGEN_TEMPLATES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/templates)
+set_property(GLOBAL PROPERTY MBGEN_GENERATOR_TARGET mbgen_generator)
 include(MbgenAddModel)
+
+# The executables find templates/, models/ and data/ relative to themselves
+# (generator/support/resources.hpp): P/bin/mbgen reads P/share/mbgen, and
+# build/mbgen reads build/share/mbgen, which links to the source folders.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/mbgen)
+foreach(folder templates models data)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${PROJECT_BINARY_DIR}/share/mbgen/${folder} SYMBOLIC)
+endforeach()
 # MBGEN_SLEEF_FOUND, MBGEN_HOST_RUNS_AVX2: whether tests/ and bench/ also build a SLEEF variant
 include(MbgenSleef)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)
-add_subdirectory(generated)
+include(MbgenGenerated)
+add_subdirectory(studies)
 
-# Installed: the mbgen tool, its templates, the runtime and shipped headers,
+# Installed: the mbgen tool, its templates, models and data, the runtime and shipped headers,
 # and a package config so that find_package(mbgen) gives mbgen::mbgen,
 # mbgen::runtime, mbgen::generated and mbgen_add_model().
 include(CMakePackageConfigHelpers)
 install(DIRECTORY templates/ DESTINATION ${MBGEN_INSTALL_TEMPLATEDIR} FILES_MATCHING PATTERN "*.in")
+# the shipped models and the data the studies read, beside the templates
+install(DIRECTORY models/ DESTINATION ${MBGEN_INSTALL_DATADIR}/models
+  FILES_MATCHING PATTERN "*.yaml" PATTERN "*.urdf" PATTERN "*.md" PATTERN "*.txt")
+install(DIRECTORY data/winter data/anthropometry DESTINATION ${MBGEN_INSTALL_DATADIR}/data)
 install(EXPORT mbgenTargets NAMESPACE mbgen:: DESTINATION ${MBGEN_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/mbgenConfig.cmake.in ${PROJECT_BINARY_DIR}/mbgenConfig.cmake
   INSTALL_DESTINATION ${MBGEN_INSTALL_CMAKEDIR}

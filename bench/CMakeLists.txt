@@ -10,7 +10,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 
 # Timings of the symbolic derivations.
 add_executable(derivation_bench derivation_bench.cpp)
-target_link_libraries(derivation_bench PRIVATE mbgen::core mbgen_warnings)
+target_link_libraries(derivation_bench PRIVATE mbgen::cli mbgen_warnings)
 target_include_directories(derivation_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # test_models.hpp
 
 # Model writers shared by the benchmark tools.
@@ -21,7 +21,7 @@ add_executable(make_chain_urdf make_chain_urdf.cpp)
 
 # `mbgen generate`'s work timed inside one process (the SymPy comparison).
 add_executable(generate_inprocess generate_inprocess.cpp)
-target_link_libraries(generate_inprocess PRIVATE mbgen::core mbgen_warnings)
+target_link_libraries(generate_inprocess PRIVATE mbgen::cli mbgen_warnings)
 target_link_libraries(make_chain_urdf PRIVATE mbgen_bench_models mbgen_warnings)
 
 # Planar chains: URDF from make_chain_urdf, headers from the freshly built `mbgen generate`.
@@ -64,7 +64,7 @@ target_compile_definitions(peers_bench PRIVATE
 if(bench_flags MATCHES "-march=native" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(kdl_peer.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 endif()
-target_link_libraries(peers_bench PRIVATE mbgen::core mbgen::generated mbgen_bench_models
+target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_models
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
 # chinup14 with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated under its own name
@@ -92,6 +92,6 @@ if(MBGEN_BUILD_TESTS)
 endif()
 # Wall time of forward simulations (runtime/mbgen/simulate.hpp).
 add_executable(simulate_bench simulate_bench.cpp)
-target_link_libraries(simulate_bench PRIVATE mbgen::core mbgen_warnings)
+target_link_libraries(simulate_bench PRIVATE mbgen::cli mbgen_warnings)
 target_include_directories(simulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(simulate_bench PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,9 +15,10 @@
 # The macro changes the emitted inline functions, so every translation unit that
 # includes the headers must agree on it: set it on the target, as here.
 #
-# Needs the executable target mbgen::mbgen (the build tree's `mbgen`, or the
-# one imported by find_package(mbgen)) and the global property
-# MBGEN_TEMPLATES_DIR (set by mbgen's root CMakeLists or by mbgenConfig.cmake).
+# Needs the executable target named by the global property
+# MBGEN_GENERATOR_TARGET (mbgen's own build: mbgen_generator), else mbgen::mbgen
+# (imported by find_package(mbgen)), and the global property MBGEN_TEMPLATES_DIR
+# (set by mbgen's root CMakeLists or by mbgenConfig.cmake).
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
@@ -28,8 +29,12 @@ function(mbgen_add_model target)
   if(NOT arg_MODEL)
     message(FATAL_ERROR "mbgen_add_model(${target}): MODEL <file> is required")
   endif()
-  if(NOT TARGET mbgen::mbgen)
-    message(FATAL_ERROR "mbgen_add_model(${target}): no mbgen::mbgen executable (call find_package(mbgen) first)")
+  get_property(generator GLOBAL PROPERTY MBGEN_GENERATOR_TARGET)
+  if(NOT generator)
+    set(generator mbgen::mbgen)
+  endif()
+  if(NOT TARGET ${generator})
+    message(FATAL_ERROR "mbgen_add_model(${target}): no ${generator} executable (call find_package(mbgen) first)")
   endif()
   get_property(templates GLOBAL PROPERTY MBGEN_TEMPLATES_DIR)
   if(NOT IS_DIRECTORY "${templates}")
@@ -83,8 +88,8 @@ function(mbgen_add_model target)
   add_custom_command(
     OUTPUT "${umbrella}"
     COMMAND ${CMAKE_COMMAND} -E rm -rf "${out_dir}/${id}"
-    COMMAND mbgen::mbgen generate "${model}" --out "${out_dir}" ${options}
-    DEPENDS "${model}" ${constraints} ${template_files} mbgen::mbgen
+    COMMAND ${generator} generate "${model}" --out "${out_dir}" ${options}
+    DEPENDS "${model}" ${constraints} ${template_files} ${generator}
     COMMENT "mbgen: generating ${id}.hpp from ${arg_MODEL}"
     VERBATIM)
   add_custom_target(${target}_headers DEPENDS "${umbrella}")

@@ -4,14 +4,16 @@ include(GoogleTest)
 # One *_test.cpp per unit, all linked into one binary (one GiNaC link, fast CI).
 file(GLOB MBGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(mbgen_tests ${MBGEN_TEST_SOURCES})
-target_link_libraries(mbgen_tests PRIVATE mbgen::core GTest::gtest_main mbgen_warnings)
+target_link_libraries(mbgen_tests PRIVATE mbgen::cli mbgen::reference mbgen::studies mbgen::generated
+  GTest::gtest_main mbgen_warnings)
 target_include_directories(mbgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mbgen_tests PRIVATE
   MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MBGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
   MBGEN_EXE="$<TARGET_FILE:mbgen>"
+  MBGEN_GENERATOR_EXE="$<TARGET_FILE:mbgen_generator>"
   MBGEN_VERSION_STRING="${PROJECT_VERSION}")
-add_dependencies(mbgen_tests mbgen)
+add_dependencies(mbgen_tests mbgen mbgen_generator)
 
 # mbgen_add_model() in the build tree: arm2 generated at build time under
 # another name, compared with the checked-in generated/arm2.hpp (add_model_test).
@@ -58,3 +60,8 @@ add_test(NAME embed_example COMMAND ${CMAKE_COMMAND}
 set_tests_properties(embed_example PROPERTIES LABELS "install;embed_example" TIMEOUT 120)
 
 add_subdirectory(oracle)
+
+# The installed tool is relocatable and needs no source or build tree:
+# install, move the prefix, hide both trees, run chinup, gait and generate.
+add_test(NAME relocation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/relocation_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(relocation PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -2,6 +2,7 @@
 // differences (numeric runtime and symbolic Program alike), symbolic against
 // numeric, the orthogonal-complement and augmented methods against each other
 // and against the equations they solve, and clear failures for a rank-deficient B.
+#include "evaluator.hpp"
 #include "constraints.hpp"
 #include "kinematics.hpp"
 #include "newton_euler.hpp"
@@ -133,7 +134,7 @@ TEST(SymbolicConstraints, MatchFiniteDifferencesAndTheNumericTerms) {
       values[sm.qd[static_cast<std::size_t>(i)]] = qd[i];
     }
     values[t] = tt;
-    return program.evaluate(out, values);
+    return mbgen::evaluate(program, out, values);
   };
   const std::size_t at_b = static_cast<std::size_t>(m), at_bias = at_b + static_cast<std::size_t>(m * n),
                     at_t = at_bias + static_cast<std::size_t>(m), at_tt = at_t + static_cast<std::size_t>(m);

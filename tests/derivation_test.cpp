@@ -1,6 +1,7 @@
 // The emitted derivation (recursive Newton-Euler + composite rigid body) must
 // equal the Lagrange-Euler reference of the chin-up paper, on trees with
 // revolute and prismatic joints and arbitrary axes, in both parameter modes.
+#include "evaluator.hpp"
 #include "forward_dynamics.hpp"
 #include "lagrange.hpp"
 #include "newton_euler.hpp"
@@ -38,11 +39,11 @@ void expect_same_dynamics(const Model& model, mbgen::ParamMode mode, unsigned se
     }
     for (const mbgen::ParamInfo& p : sm.params) values[p.symbol] = p.value;
     for (const mbgen::ParamInfo& p : ref.params) values[p.symbol] = p.value;
-    const std::vector<double> m_ne = program.evaluate(ne.mass_matrix, values);
-    const std::vector<double> v_ne = program.evaluate(ne.coriolis, values);
-    const std::vector<double> g_ne = program.evaluate(ne.gravity, values);
-    const std::vector<double> tau_ne = program.evaluate(ne.inverse_dynamics, values);
-    const std::vector<double> h_ne = program.evaluate(ne.bias, values);
+    const std::vector<double> m_ne = mbgen::evaluate(program, ne.mass_matrix, values);
+    const std::vector<double> v_ne = mbgen::evaluate(program, ne.coriolis, values);
+    const std::vector<double> g_ne = mbgen::evaluate(program, ne.gravity, values);
+    const std::vector<double> tau_ne = mbgen::evaluate(program, ne.inverse_dynamics, values);
+    const std::vector<double> h_ne = mbgen::evaluate(program, ne.bias, values);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k < n; ++k) {
         const double ref = mbgen::evaluate(le.mass_matrix[i * n + k], values);
@@ -89,7 +90,7 @@ TEST(Derivation, WorldAndLocalMassMatricesAgree) {
       mbgen::ValueMap values;
       for (const GiNaC::realsymbol& q : sm.q) values[q] = u(rng);
       for (const mbgen::ParamInfo& p : sm.params) values[p.symbol] = p.value;
-      const std::vector<double> a = program.evaluate(world, values), b = program.evaluate(local, values);
+      const std::vector<double> a = mbgen::evaluate(program, world, values), b = mbgen::evaluate(program, local, values);
       for (std::size_t i = 0; i < a.size(); ++i)
         EXPECT_NEAR(a[i], b[i], mbgen::tol::kSymbolicVsReference * (1 + std::abs(b[i]))) << "seed " << seed << " entry " << i;
     }
@@ -116,10 +117,10 @@ TEST(Derivation, ForwardDynamicsSolvesTheEquationsOfMotion) {
       values[sm.qdd[k]] = 0.0;  // Program::evaluate runs every temporary, inverse dynamics' too
       values[tau[k]] = 5.0 * u(rng);
     }
-    const std::vector<double> m = program.evaluate(d.mass_matrix, values);
-    const std::vector<double> h = program.evaluate(d.bias, values);
-    const std::vector<double> qdd = program.evaluate(fd.qdd, values);
-    const std::vector<double> pivot = program.evaluate(fd.pivot, values);
+    const std::vector<double> m = mbgen::evaluate(program, d.mass_matrix, values);
+    const std::vector<double> h = mbgen::evaluate(program, d.bias, values);
+    const std::vector<double> qdd = mbgen::evaluate(program, fd.qdd, values);
+    const std::vector<double> pivot = mbgen::evaluate(program, fd.pivot, values);
     for (std::size_t i = 0; i < n; ++i) {
       double lhs = h[i];
       for (std::size_t k = 0; k < n; ++k) lhs += m[i * n + k] * qdd[k];

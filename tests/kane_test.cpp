@@ -4,7 +4,9 @@
 // trees and on the gait report's planar leg, in both parameter modes. Its
 // partial velocities rebuild the body velocities and their derivatives are the
 // time derivatives along a smooth motion.
+#include "evaluator.hpp"
 #include "kane.hpp"
+#include "kane_per_body.hpp"
 #include "kinematics.hpp"
 #include "lagrange.hpp"
 #include "newton_euler.hpp"
@@ -44,12 +46,12 @@ void expect_kane_equals_reference(const Model& model, mbgen::ParamMode mode, uns
     mbgen::ValueMap values;
     mbgen::test::bind(sm, s, values);
     mbgen::test::bind(ref, s, values);
-    const std::vector<double> a = program.evaluate(kane.a, values), b = program.evaluate(kane.b, values),
-                              c = program.evaluate(kane.c, values), f = program.evaluate(kane.f, values);
-    const std::vector<double> m_ne = program.evaluate(ne.mass_matrix, values),
-                              v_ne = program.evaluate(ne.coriolis, values),
-                              g_ne = program.evaluate(ne.gravity, values),
-                              tau_ne = program.evaluate(ne.inverse_dynamics, values);
+    const std::vector<double> a = mbgen::evaluate(program, kane.a, values), b = mbgen::evaluate(program, kane.b, values),
+                              c = mbgen::evaluate(program, kane.c, values), f = mbgen::evaluate(program, kane.f, values);
+    const std::vector<double> m_ne = mbgen::evaluate(program, ne.mass_matrix, values),
+                              v_ne = mbgen::evaluate(program, ne.coriolis, values),
+                              g_ne = mbgen::evaluate(program, ne.gravity, values),
+                              tau_ne = mbgen::evaluate(program, ne.inverse_dynamics, values);
     for (std::size_t i = 0; i < n; ++i) {
       double bias = 0, tau = -f[i];
       for (std::size_t j = 0; j < n; ++j) {
@@ -100,7 +102,7 @@ TEST(Kane, PlanarLegFootInertiaAboutTheAnkle) {
   std::mt19937 rng(41);
   mbgen::ValueMap values;
   mbgen::test::bind(sm, mbgen::test::random_state(rng, 3, 2.0), values);
-  EXPECT_NEAR(program.evaluate({kane.a[8]}, values)[0], m * l * l / 3, mbgen::tol::kSymbolicVsReference);
+  EXPECT_NEAR(mbgen::evaluate(program, {kane.a[8]}, values)[0], m * l * l / 3, mbgen::tol::kSymbolicVsReference);
 }
 
 // kane_equations (subtree moments, O(1) per entry) and the report's per-body sums
@@ -120,8 +122,8 @@ void expect_moments_equal_per_body_sums(const Model& model, mbgen::ParamMode mod
         {{"a", &fast.a}, {"a", &ref.a}}, {{"b", &fast.b}, {"b", &ref.b}},
         {{"c", &fast.c}, {"c", &ref.c}}, {{"f", &fast.f}, {"f", &ref.f}}};
     for (const auto& pair : pairs) {
-      const std::vector<double> got = program.evaluate(*pair[0].second, values),
-                                want = program.evaluate(*pair[1].second, values);
+      const std::vector<double> got = mbgen::evaluate(program, *pair[0].second, values),
+                                want = mbgen::evaluate(program, *pair[1].second, values);
       ASSERT_EQ(got.size(), want.size());
       for (std::size_t i = 0; i < got.size(); ++i)
         expect_rel(got[i], want[i], std::string(pair[0].first) + "[" + std::to_string(i) + "]");
@@ -172,8 +174,8 @@ void expect_consistent_partials(const Model& model, mbgen::ParamMode mode, unsig
     mbgen::test::bind(sm, s, v0);
     mbgen::test::bind(sm, mbgen::test::along_motion(s, h), vp);
     mbgen::test::bind(sm, mbgen::test::along_motion(s, -h), vm);
-    const std::vector<double> x0 = program.evaluate(out, v0), xp = program.evaluate(out, vp),
-                              xm = program.evaluate(out, vm);
+    const std::vector<double> x0 = mbgen::evaluate(program, out, v0), xp = mbgen::evaluate(program, out, vp),
+                              xm = mbgen::evaluate(program, out, vm);
     for (std::size_t k = 0; k < nb; ++k) {
       const std::size_t o = k * per_body;
       for (std::size_t r = 0; r < 6; ++r) EXPECT_NEAR(x0[o + r], 0.0, mbgen::tol::kSymbolicVsReference) << k;

@@ -3,6 +3,7 @@
 // the quantity below it along a smooth motion q(t) = q0 + v t + a t^2 / 2,
 // checked by central differences; the point Jacobian times qd is the velocity
 // of the point.
+#include "evaluator.hpp"
 #include "kinematics.hpp"
 #include "lagrange.hpp"
 #include "newton_euler.hpp"
@@ -86,8 +87,8 @@ void expect_consistent_kinematics(const Model& model, mbgen::ParamMode mode, uns
     mbgen::test::bind(sm, s, v0);
     mbgen::test::bind(sm, mbgen::test::along_motion(s, h), vp);
     mbgen::test::bind(sm, mbgen::test::along_motion(s, -h), vm);
-    const std::vector<double> x0 = program.evaluate(out, v0), xp = program.evaluate(out, vp),
-                              xm = program.evaluate(out, vm);
+    const std::vector<double> x0 = mbgen::evaluate(program, out, v0), xp = mbgen::evaluate(program, out, vp),
+                              xm = mbgen::evaluate(program, out, vm);
     for (std::size_t b = 0; b < nb; ++b) {
       const std::string name = model.bodies[b].name;
       const std::size_t o = b * kPerBody;

@@ -3,10 +3,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <functional>
-#include <stdexcept>
 #include <Eigen/Core>
 
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mbgen::cli {
@@ -26,10 +27,26 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Checks an output folder before any work: it exists as a folder, or can be
+/// created (its nearest existing ancestor is a writable folder). Throws
+/// UsageError naming `option` otherwise.
+void check_out_dir(const std::string& dir, const std::string& option = "--out");
+
 /// Runs a verb and turns its exceptions into "mbgen: error: ..." on stderr and
 /// an exit code: invalid model, data file or option (ModelError, DataError,
-/// UsageError) give kExitBadInput, any other failure kExitFailure.
+/// UsageError, NumberError) give kExitBadInput, any other failure kExitFailure.
 int report_errors(const std::function<int()>& run);
+
+/// Adds one verb (a subcommand) to the app; its callback sets `result`.
+using AddVerb = void (*)(CLI::App& app, int& result);
+
+/// The verbs of the generator: validate, generate, kinematics, simulate.
+std::vector<AddVerb> generator_verbs();
+
+/// \brief The whole command line: parses argv for one of `verbs` and runs it.
+/// --help and --version print to stdout and return 0; every usage error,
+/// CLI11's included, prints "mbgen: error: ..." on stderr and returns kExitBadInput.
+int run(int argc, char** argv, const std::vector<AddVerb>& verbs);
 
 // One function per verb, each in cli/<verb>.cpp. They add a subcommand whose
 // callback sets the exit code through `result`.
@@ -42,12 +59,6 @@ void add_validate_command(CLI::App& app, int& result);
 /// `mbgen generate MODEL --out DIR [--name ID] [--params numeric|symbolic]`:
 /// closed-form dynamics as C++ headers DIR/ID.hpp and DIR/ID/*.hpp.
 void add_generate_command(CLI::App& app, int& result);
-
-/// `mbgen chinup [--subject S] [--sweep FROM:TO:STEP] [--out DIR]`: the chin-up study.
-void add_chinup_command(CLI::App& app, int& result);
-
-/// `mbgen gait`: joint loads over Winter's walking stride (cli/gait.cpp).
-void add_gait_command(CLI::App& app, int& result);
 
 /// `mbgen kinematics MODEL --motion CSV --out DIR [--subject S]`: world-frame
 /// kinematics of every body along a motion (cli/kinematics.cpp).

@@ -3,6 +3,8 @@
 
 #include "csv.hpp"
 #include "model_io.hpp"
+#include "number.hpp"
+#include "resources.hpp"
 
 #include <iostream>
 
@@ -18,6 +20,9 @@ int report_errors(const std::function<int()>& run) {
     std::cerr << "mbgen: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const UsageError& e) {
+    std::cerr << "mbgen: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const NumberError& e) {
     std::cerr << "mbgen: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -60,6 +60,15 @@ struct GenerateCliOptions {
 };
 
 int run_generate(const GenerateCliOptions& o) {
+  check_out_dir(o.out);
+  const std::filesystem::path model_path(o.model);
+  const std::string name = o.name.empty() ? model_path.stem().string() : o.name;
+  if (!is_identifier(name)) {
+    if (o.name.empty())
+      throw UsageError(fmt::format("the model file's stem '{}' is not a C++ identifier: pass --name ID "
+                                   "([A-Za-z_][A-Za-z0-9_]*, at most 64 characters)", name));
+    throw UsageError(fmt::format("--name '{}': must be a C++ identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters)", name));
+  }
   LoadOptions load;
   load.subject = o.subject;
   if (!o.gravity.empty()) load.gravity = finite_gravity(o.gravity);
@@ -69,13 +78,8 @@ int run_generate(const GenerateCliOptions& o) {
   if (!o.constraints.empty() && constraints.size() == 0)
     throw ModelError(o.constraints, 0, "constraints", "the list is empty: there is nothing to generate");
 
-  const std::filesystem::path model_path(o.model);
   GenerateOptions g;
-  g.name = o.name.empty() ? model_path.stem().string() : o.name;
-  if (!is_identifier(g.name)) {
-    std::cerr << fmt::format("mbgen: error: --name '{}': must be a C++ identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters)\n", g.name);
-    return kExitBadInput;
-  }
+  g.name = name;
   g.mode = o.params == "symbolic" ? ParamMode::kSymbolic : ParamMode::kNumeric;
   g.template_dir = o.templates.empty() ? default_template_dir() : std::filesystem::path(o.templates);
   g.model_file_name = model_path.filename().string();

@@ -118,6 +118,7 @@ bool all_zero(const std::vector<double>& v) {
 }
 
 int run_kinematics(const KinematicsCliOptions& o) {
+  check_out_dir(o.out);
   LoadOptions load;
   load.subject = o.subject;
   const Model model = load_model(o.model, load);

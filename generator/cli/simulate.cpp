@@ -5,6 +5,7 @@
 
 #include "constraint_io.hpp"
 #include "csv.hpp"
+#include "number.hpp"
 #include "model_io.hpp"
 #include "plot.hpp"
 #include "torque_table.hpp"
@@ -49,16 +50,9 @@ void apply(const std::vector<std::string>& pairs, const char* option, const Mode
     const auto it = std::find(names.begin(), names.end(), p.substr(0, eq));
     if (eq == std::string::npos || it == names.end())
       throw UsageError(fmt::format("{} '{}': expected NAME=VALUE with NAME a coordinate of {}", option, p, model.name));
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-      v = std::stod(p.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != p.size() - eq - 1 || !std::isfinite(v))
-      throw UsageError(fmt::format("{} '{}': the value is not a finite number", option, p));
-    x[it - names.begin()] = v;
+    const std::optional<double> v = to_number(std::string_view(p).substr(eq + 1));
+    if (!v) throw UsageError(fmt::format("{} '{}': the value is not a finite number", option, p));
+    x[it - names.begin()] = *v;
   }
 }
 
@@ -118,6 +112,7 @@ void write_outputs(const std::filesystem::path& dir, const Model& model, const C
 }
 
 int run_simulate(const SimulateOptions& o) {
+  check_out_dir(o.out);
   // every input is checked before anything is written
   check_finite(o.t_end, "--t", true);
   check_finite(o.dt, "--dt", true);

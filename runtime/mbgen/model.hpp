@@ -73,12 +73,17 @@ struct Model {
   }
 };
 
-/// Rotation matrix of a URDF rpy triple: R = Rz(yaw) * Ry(pitch) * Rx(roll).
-inline Eigen::Matrix3d rpy_to_matrix(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+/// Rotation matrix of a URDF rpy triple: R = Rz(yaw) * Ry(pitch) * Rx(roll),
+/// computed in the triple's scalar type.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> rpy_to_matrix(const Eigen::Matrix<Scalar, 3, 1>& rpy) {
+  using Axis = Eigen::Matrix<Scalar, 3, 1>;
+  return (Eigen::AngleAxis<Scalar>(rpy.z(), Axis::UnitZ()) * Eigen::AngleAxis<Scalar>(rpy.y(), Axis::UnitY()) *
+          Eigen::AngleAxis<Scalar>(rpy.x(), Axis::UnitX()))
       .toRotationMatrix();
 }
+
+/// rpy_to_matrix in double (also for a braced triple).
+inline Eigen::Matrix3d rpy_to_matrix(const Eigen::Vector3d& rpy) { return rpy_to_matrix<double>(rpy); }
 
 }  // namespace mbgen

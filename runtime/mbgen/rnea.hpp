@@ -84,13 +84,9 @@ Scalar coord(const Joint& joint, const VectorX<Scalar>& v) {
 /// evaluated in Scalar.
 template <typename Scalar>
 Pose<Scalar> joint_transform(const Joint& joint, Scalar q) {
-  const Vector3<Scalar> rpy = joint.origin_rpy.cast<Scalar>();
   const Vector3<Scalar> axis = joint.axis.cast<Scalar>();
   Pose<Scalar> x = Pose<Scalar>::Identity();
-  x.linear() = (Eigen::AngleAxis<Scalar>(rpy.z(), Vector3<Scalar>::UnitZ()) *
-                Eigen::AngleAxis<Scalar>(rpy.y(), Vector3<Scalar>::UnitY()) *
-                Eigen::AngleAxis<Scalar>(rpy.x(), Vector3<Scalar>::UnitX()))
-                   .toRotationMatrix();
+  x.linear() = rpy_to_matrix<Scalar>(joint.origin_rpy.cast<Scalar>());
   x.translation() = joint.origin_xyz.cast<Scalar>();
   if (joint.type == JointType::kRevolute) {
     x.rotate(Eigen::AngleAxis<Scalar>(q, axis));

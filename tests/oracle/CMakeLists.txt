@@ -42,8 +42,8 @@ foreach(c IN LISTS cases)
             --out ${models}/${id}.urdf --states 20
     DEPENDS ${tools}/random-urdf.py VERBATIM)
   add_custom_command(OUTPUT ${gen}/${id}.hpp
-    COMMAND $<TARGET_FILE:mbgen> generate ${models}/${id}.urdf --out ${gen} --name ${id}
-    DEPENDS mbgen ${models}/${id}.urdf VERBATIM)
+    COMMAND $<TARGET_FILE:mbgen_generator> generate ${models}/${id}.urdf --out ${gen} --name ${id}
+    DEPENDS mbgen_generator ${models}/${id}.urdf VERBATIM)
   list(APPEND headers ${gen}/${id}.hpp)
   string(APPEND includes "#include \"${id}.hpp\"\n")
   string(APPEND inc "MBGEN_ORACLE_CASE(${id}, \"${models}/${id}\")\n")

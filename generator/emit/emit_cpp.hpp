@@ -1,0 +1,32 @@
+// C++ emission of straight-line programs: a deterministic printer (operands
+// sorted by a canonical key, never by GiNaC's run-dependent order) over the
+// common-subexpression analysis of everything one function needs
+// (symbolic/cse.hpp), with that analysis's operation counts for the banner.
+#pragma once
+
+#include "cse.hpp"
+#include "program.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace mbgen {
+
+struct EmittedBody {
+  std::string code;  ///< statements, indented by two spaces, one per line
+  OpCount ops;
+  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "tau", "t", "p" appear
+  std::vector<std::string> inputs_used;
+};
+
+/// Emits the statements computing `outputs` from the temporaries of `program`
+/// they depend on. Temporaries are `const S tN`, numbered in emission order;
+/// sin/cos temporaries keep their names (s3, c3). Inputs are the program's
+/// free symbols, printed by name (q[k], qd[k], qdd[k], tau[k], the time t; parameters p.* as S(p.*)).
+/// `cache`, if given, must have been used with this program only; the output is
+/// the same with or without it.
+EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, CseCache* cache = nullptr);
+
+}  // namespace mbgen

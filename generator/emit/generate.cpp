@@ -1,0 +1,330 @@
+#include "generate.hpp"
+
+#include "function_specs.hpp"
+#include "model_io.hpp"
+#include "program.hpp"
+#include "templates.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace mbgen {
+
+namespace {
+
+const std::map<std::string, std::string>& input_docs() {
+  static const std::map<std::string, std::string> docs{
+      {"q", "q: joint positions (rad or m), kDof"},
+      {"qd", "qd: joint velocities, kDof"},
+      {"qdd", "qdd: joint accelerations, kDof"},
+      {"t", "t: time (s), converted to S (never deduced from t: S comes from q, or is double)"},
+      {"tau", "tau: joint forces (N) and torques (N m), kDof"},
+      {"p", "p: model parameters (see Parameters)"}};
+  return docs;
+}
+
+std::string ops_text(const OpCount& o) {
+  return fmt::format("{} add, {} mul, {} div, {} trig, {} sqrt", o.adds, o.muls, o.divs, o.trig, o.sqrts);
+}
+
+// a function whose template does arithmetic of its own states both parts
+std::string ops_doc(const OpCount& body, const OpCount& in_template) {
+  if (in_template.total() == 0) return ops_text(body);
+  OpCount all = body;
+  all += in_template;
+  return fmt::format("{} in all, of which\n/// {} in the straight-line part and\n/// {} in the loops "
+                     "(counted for this tree)",
+                     ops_text(all), ops_text(body), ops_text(in_template));
+}
+
+// Model names are arbitrary text: in a string literal, quotes, backslashes
+// and bytes outside printable ASCII become escapes (octal, which stops after
+// three digits), so no name can end the literal or the line.
+std::string string_literal(const std::string& text) {
+  std::string s = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') s += std::string("\\") + ch;
+    else if (c < 0x20 || c >= 0x7f) s += fmt::format("\\{:03o}", c);
+    else s += ch;
+  }
+  return s + "\"";
+}
+
+// In a // comment, a control character could start a new line of code and a
+// trailing backslash would splice the next line into the comment: both become '?'.
+std::string comment_text(std::string text) {
+  for (char& ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f || c == '\\') ch = '?';
+  }
+  return text;
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + string_literal(names[i]);
+  return s;
+}
+
+std::string element_lvalue(const FunctionSpec& spec, std::size_t i) {
+  const Shape& sh = spec.shape;
+  const auto size = static_cast<std::size_t>(sh.n_rows * sh.n_cols);
+  const std::size_t body = i / size, r = i % size / static_cast<std::size_t>(sh.n_cols),
+                    c = i % static_cast<std::size_t>(sh.n_cols);
+  const std::string base = sh.per_body ? fmt::format("{}[{}]", spec.result, body) : spec.result;
+  if (sh.n_cols == 1) return sh.per_body ? fmt::format("{}({})", base, r) : fmt::format("{}[{}]", base, r);
+  return fmt::format("{}({}, {})", base, r, c);
+}
+
+EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, ParamMode mode,
+                              const std::map<std::string, std::string>& tpl, CseCache& cache) {
+  std::vector<Output> outputs;
+  for (std::size_t i = 0; i < spec.values.size(); ++i)
+    if (!spec.values[i].is_zero()) outputs.push_back({element_lvalue(spec, i), spec.values[i]});
+  outputs.insert(outputs.end(), spec.extra.begin(), spec.extra.end());
+  const EmittedBody body = emit_body(program, outputs, &cache);
+
+  std::vector<std::string> inputs = spec.inputs;
+  if (mode == ParamMode::kSymbolic) inputs.emplace_back("p");
+  std::string args, docs, unused;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::string& in = inputs[i];
+    args += i ? ", " : "";
+    args += in == "p"   ? std::string("const Parameters& p")
+            : in == "t" ? std::string("const std::enable_if_t<true, S>& t")  // not deduced: S from q, or double
+                        : fmt::format("const Eigen::Matrix<S, kDof, 1>& {}", in);
+    docs += (i ? "\n" : "") + std::string("/// \\param ") + input_docs().at(in);
+    const auto& own = spec.template_inputs;
+    if (!body.uses(in) && std::find(own.begin(), own.end(), in) == own.end())
+      unused += fmt::format("  static_cast<void>({});\n", in);
+  }
+  const std::string element = fmt::format("Eigen::Matrix<S, {}, {}>", spec.shape.rows, spec.shape.cols);
+  std::map<std::string, std::string> values{
+      {"BRIEF", spec.brief}, {"PARAM_DOCS", docs}, {"RETURN_DOC", spec.return_doc},
+      {"OPS", ops_doc(body.ops, spec.template_ops)}, {"NAME", spec.name}, {"ARGS", args}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
+  values.insert(spec.template_values.begin(), spec.template_values.end());
+  const std::string file =
+      !spec.template_file.empty() ? spec.template_file : spec.shape.per_body ? "array_function.in" : "function.in";
+  if (spec.shape.per_body) {
+    values.emplace("ELEMENT_TYPE", element);
+  } else {
+    values.emplace("RETURN_TYPE", element);
+    values.emplace("RESULT_TYPE", element);
+    if (spec.template_file.empty()) values.emplace("PRE", spec.pre);  // a template of its own states its own
+  }
+  OpCount ops = body.ops;
+  ops += spec.template_ops;
+  return {spec.name, spec.file, ops, fill_template(tpl.at(file), values, file)};
+}
+
+std::string parameters_block(const Model& model, const std::string& parameters_template) {
+  std::string defaults;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    const Eigen::Matrix3d& i = body.inertia;
+    defaults += fmt::format("  p.mass[{}] = {};  // {}\n", b, format_double(body.mass), comment_text(body.name));
+    defaults += fmt::format("  p.com[{}] = {{{}, {}, {}}};\n", b, format_double(body.com.x()), format_double(body.com.y()),
+                            format_double(body.com.z()));
+    defaults += fmt::format("  p.inertia[{}] = {{{}, {}, {}, {}, {}, {}}};\n", b, format_double(i(0, 0)), format_double(i(1, 1)),
+                            format_double(i(2, 2)), format_double(0.5 * (i(0, 1) + i(1, 0))),
+                            format_double(0.5 * (i(0, 2) + i(2, 0))), format_double(0.5 * (i(1, 2) + i(2, 1))));
+  }
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const Eigen::Vector3d& o = model.joints[j].origin_xyz;
+    defaults += fmt::format("  p.origin[{}] = {{{}, {}, {}}};  // {}\n", j, format_double(o.x()), format_double(o.y()),
+                            format_double(o.z()), comment_text(model.joints[j].name));
+  }
+  if (!defaults.empty()) defaults.pop_back();  // the template adds the newline
+  return fill_template(parameters_template, {{"NJ", std::to_string(model.joints.size())}, {"DEFAULTS", defaults}},
+                       "parameters.in");
+}
+
+
+}  // namespace
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+namespace {
+
+// derivation and emission, after generate_headers has checked the limits
+std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& options, const SymModel& sm, Program& program,
+                                    std::map<std::string, std::string>& tpl, const std::string& hash,
+                                    const std::function<void(const std::string&)>& progress,
+                                    const std::function<void()>& check_interrupt) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
+  auto start = Clock::now();
+  const Dynamics d = derive_dynamics(sm, program);
+  progress(fmt::format("Newton-Euler/CRBA: {} temporaries, {:.2f} s", program.temps().size(), seconds(start)));
+  // Kane's method on the world kinematics that the kinematics functions emit
+  start = Clock::now();
+  const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kAcceleration);
+  const PartialVelocities pv = partial_velocities(sm, kin, program);
+  const Kane kane = kane_equations(sm, kin, program);
+  progress(fmt::format("kinematics and Kane: {} temporaries in all, {:.2f} s", program.temps().size(), seconds(start)));
+  std::vector<FunctionSpec> specs{
+      {"mass_matrix", "mass_matrix", "Joint-space mass matrix M(q) (composite rigid bodies).", {"q"},
+       "M, kDof x kDof, symmetric positive definite", "M", matrix_shape(model.dof()), d.mass_matrix},
+      {"coriolis", "coriolis", "Coriolis and centrifugal forces V(q, qd) (no gravity).", {"q", "qd"},
+       "V, kDof: tau = M(q) qdd + V(q, qd) + G(q)", "V", vector_shape(model.dof()), d.coriolis},
+      {"gravity", "gravity", "Gravity loading G(q) = dU/dq.", {"q"}, "G, kDof", "G", vector_shape(model.dof()),
+       d.gravity},
+      {"inverse_dynamics", "inverse_dynamics",
+       "Inverse dynamics tau = M(q) qdd + V(q, qd) + G(q) (recursive Newton-Euler).", {"q", "qd", "qdd"},
+       "tau, kDof: joint forces (N) and torques (N m)", "tau", vector_shape(model.dof()), d.inverse_dynamics}};
+  for (FunctionSpec& s : dynamics_extra_specs(sm, d, program)) specs.push_back(std::move(s));
+  for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
+  for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
+  // constraint terms on the same world kinematics, with t the time symbol of the emitted functions
+  const bool constrained = options.constraints.size() > 0;
+  std::vector<std::string> constraint_names;
+  std::string constraint_holonomic;
+  if (constrained) {
+    start = Clock::now();
+    const GiNaC::realsymbol t("t");
+    const SymConstraints c = derive_constraints(sm, kin, program, options.constraints, t);
+    progress(fmt::format("constraints: {} rows, {} temporaries in all, {:.2f} s", c.phi.size(), program.temps().size(),
+                         seconds(start)));
+    for (FunctionSpec& s : constraint_specs(c, model.dof())) specs.push_back(std::move(s));
+    for (const ConstraintRow& row : options.constraints.rows) {
+      constraint_names.push_back(row.label);
+      constraint_holonomic += std::string(constraint_holonomic.empty() ? "" : ", ") + (row.holonomic() ? "true" : "false");
+    }
+  }
+
+  std::vector<EmittedFunction> functions;
+  CseCache cache;  // the functions share most of the program's nodes
+  for (const FunctionSpec& spec : specs) {
+    check_interrupt();
+    progress("emitting " + spec.name);
+    functions.push_back(emit_function(program, spec, options.mode, tpl, cache));
+  }
+
+  const std::string sources =
+      constrained ? fmt::format("{} with constraints {}", comment_text(options.model_file_name),
+                                comment_text(options.constraints_file_name))
+                  : comment_text(options.model_file_name);
+  auto banner = [&](const std::vector<const EmittedFunction*>& fs) {
+    std::string b = fmt::format("// DO NOT EDIT: generated by mbgen {} from {} ({}).\n// SHA-256 of model, {}options and "
+                                "templates: {}\n",
+                                MBGEN_VERSION, sources, comment_text(options.option_summary),
+                                constrained ? "constraints, " : "", hash);
+    if (!fs.empty()) b += "// Operation counts:\n";
+    for (const EmittedFunction* f : fs) b += fmt::format("//   {}: {}\n", f->name, ops_text(f->ops));
+    b.pop_back();
+    return b;
+  };
+
+  std::vector<GeneratedFile> files;
+  const std::string dir = options.name + "/";
+  std::vector<std::string> body_names;
+  for (const Body& b : model.bodies) body_names.push_back(b.name);
+  const std::map<std::string, std::string> info{
+      {"BANNER", banner({})},
+      {"MODEL", options.name},
+      {"NQ", std::to_string(model.dof())},
+      {"NB", std::to_string(model.bodies.size())},
+      {"JOINT_NAMES", quoted_list(model.coordinate_names())},
+      {"BODY_NAMES", quoted_list(body_names)},
+      {"NC", std::to_string(constraint_names.size())},
+      {"CONSTRAINT_NAMES", quoted_list(constraint_names)},
+      {"CONSTRAINT_HOLONOMIC", constraint_holonomic},
+      {"GRAVITY", fmt::format("{}, {}, {}", format_double(model.gravity.x()), format_double(model.gravity.y()),
+                              format_double(model.gravity.z()))},
+      {"PARAMETERS", options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : ""}};
+  files.push_back({dir + "model_info.hpp", fill_template(tpl["model_info.hpp.in"], info, "model_info.hpp.in")});
+
+  // one header per quantity, holding its functions in spec order
+  std::string includes = fmt::format("#include \"{}model_info.hpp\"\n", dir);
+  std::vector<const EmittedFunction*> all;
+  std::vector<std::string> file_order;
+  for (const EmittedFunction& f : functions) {
+    all.push_back(&f);
+    if (std::find(file_order.begin(), file_order.end(), f.file) == file_order.end()) file_order.push_back(f.file);
+  }
+  for (const std::string& file : file_order) {
+    std::vector<const EmittedFunction*> in_file;
+    std::string code;
+    for (const EmittedFunction& f : functions)
+      if (f.file == file) {
+        in_file.push_back(&f);
+        code += (code.empty() ? "" : "\n") + f.code;
+      }
+    const std::map<std::string, std::string> values{
+        {"BANNER", banner(in_file)}, {"MODEL", options.name}, {"FUNCTIONS", code}};
+    files.push_back({dir + file + ".hpp", fill_template(tpl["quantity.hpp.in"], values, "quantity.hpp.in")});
+    includes += fmt::format("#include \"{}{}.hpp\"\n", dir, file);
+  }
+  includes.pop_back();
+  files.insert(files.begin(), {options.name + ".hpp", fill_template(tpl["umbrella.hpp.in"],
+                                                                     {{"BANNER", banner(all)}, {"MODEL", options.name}, {"INCLUDES", includes}},
+                                                                     "umbrella.hpp.in")});
+  return files;
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOptions& options) {
+  if (!is_identifier(options.name))
+    throw std::invalid_argument(fmt::format("--name '{}' is not a C++ identifier", options.name));
+  auto progress = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  const auto check_interrupt = [&] {
+    if (options.interrupted && options.interrupted()) throw Interrupted("interrupted");
+  };
+  if (model.dof() > kMaxGenerateDof)
+    throw ModelError(options.model_file_name, 0, "",
+                     fmt::format("{} degrees of freedom, more than the limit of {} for mbgen generate", model.dof(),
+                                 kMaxGenerateDof));
+  // the loader checks the names; this guards callers that build rows themselves
+  for (const ConstraintRow& row : options.constraints.rows) {
+    const bool point_row = row.kind == RowKind::kPointProjection || row.kind == RowKind::kPointVelocity;
+    bool valid = !point_row || (row.body >= 0 && static_cast<std::size_t>(row.body) < model.bodies.size());
+    for (const auto& weight : row.weights) valid = valid && weight.first >= 0 && weight.first < model.dof();
+    if (!valid) throw std::invalid_argument(fmt::format("constraint row '{}': no such body or coordinate", row.label));
+  }
+
+  // templates, read once; their bytes go into the banner hash
+  const std::vector<std::string> template_names{"umbrella.hpp.in", "model_info.hpp.in", "parameters.in",
+                                                "quantity.hpp.in", "function.in", "array_function.in",
+                                                forward_dynamics_template(model)};
+  // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
+  std::map<std::string, std::string> tpl;
+  std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
+  if (options.constraints.size() > 0)
+    hashed += std::string("constraints") + '\0' + options.constraints_file_name + '\0' + options.constraints_text + '\0';
+  for (const std::string& t : template_names) {
+    tpl[t] = read_text_file(options.template_dir / t);
+    hashed += t + '\0' + tpl[t] + '\0';
+  }
+  const std::string hash = sha256_hex(hashed);
+
+  // one Program for all derivations: hash-consing shares the joint frames and
+  // body kinematics between Newton-Euler, Kane and the kinematics functions
+  progress(fmt::format("deriving dynamics of {} ({} dof, {} bodies)", options.name, model.dof(), model.bodies.size()));
+  const SymModel sm(model, options.mode);
+  Program program;
+  program.set_max_temporaries(options.max_temporaries);
+  program.set_interrupt_check(options.interrupted);
+  try {
+    return emit_all(model, options, sm, program, tpl, hash, progress, check_interrupt);
+  } catch (const ExpressionLimitError& e) {
+    throw ModelError(options.model_file_name, 0, "",
+                     fmt::format("expression size: {} (--max-temporaries {}); the model is too large to generate",
+                                 e.what(), options.max_temporaries));
+  }
+}
+
+}  // namespace mbgen
