@@ -31,10 +31,11 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir;
 }
 
-/// Runs `env mbgen args` through /bin/sh with stdout and stderr captured in
+/// Runs `env EXE args` through /bin/sh with stdout and stderr captured in
 /// files of `dir`; the arguments are test-controlled and quoted by the caller.
-inline Outcome run_mbgen(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " '" MBGEN_EXE "' " + args + " >'" + (dir / "stdout").string() + "' 2>'" +
+inline Outcome run_tool(const std::string& exe, const std::filesystem::path& dir, const std::string& args,
+                        const std::string& env = "") {
+  const std::string cmd = env + " '" + exe + "' " + args + " >'" + (dir / "stdout").string() + "' 2>'" +
                           (dir / "stderr").string() + "'";
   const int status = std::system(cmd.c_str());
   Outcome r;
@@ -42,6 +43,16 @@ inline Outcome run_mbgen(const std::filesystem::path& dir, const std::string& ar
   r.out = slurp(dir / "stdout");
   r.err = slurp(dir / "stderr");
   return r;
+}
+
+/// run_tool with the full `mbgen` (generator verbs and studies).
+inline Outcome run_mbgen(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  return run_tool(MBGEN_EXE, dir, args, env);
+}
+
+/// run_tool with `mbgen-generator` (the generator verbs alone, what `regen` and mbgen_add_model run).
+inline Outcome run_generator(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  return run_tool(MBGEN_GENERATOR_EXE, dir, args, env);
 }
 
 }  // namespace mbgen::test

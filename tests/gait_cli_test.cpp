@@ -64,7 +64,7 @@ TEST(GaitCli, MalformedNumberExitsTwoNamingFileLineColumnAndWritesNothing) {
   const fs::path data = corrupted_data(dir, "kinematics_leg.csv", 12, 10, "1.2.3");
   const Outcome r = run(dir, "gait --data '" + data.string() + "' --out '" + (dir / "out").string() + "'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("kinematics_leg.csv:12: column 10 'com_ax_m_s2': not a number: '1.2.3'"),
+  EXPECT_NE(r.err.find("kinematics_leg.csv:12: column 10 'com_ax_m_s2': not a finite number: '1.2.3'"),
             std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

@@ -1,6 +1,7 @@
 // generated/ is reproducible: two fresh generations in separate processes
-// (GiNaC's term order changes from run to run) are byte-identical to each
-// other and to the checked-in headers, and nothing stale is left there.
+// (GiNaC's term order changes from run to run; one by mbgen, one by
+// mbgen-generator) are byte-identical to each other and to the checked-in
+// headers, and nothing stale is left there.
 #include "cli_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ struct Shipped {
 };
 
 std::vector<Shipped> shipped_models() {
-  std::istringstream in(slurp(kSource / "generated" / "shipped.txt"));
+  std::istringstream in(slurp(kSource / "models" / "shipped.txt"));
   std::vector<Shipped> list;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -50,8 +51,10 @@ TEST(Regen, FreshGenerationReproducesGeneratedFolder) {
     for (const fs::path& out : {run1, run2}) {
       const std::string constraints =
           s.constraints.empty() ? "" : " --constraints '" + (kSource / s.constraints).string() + "'";
-      const auto r = run_mbgen(out, "generate '" + (kSource / s.model).string() + "' --out '" + (out / "h").string() +
-                                        "' --name " + s.id + " --params " + s.params + constraints);
+      // the first run with mbgen, the second with mbgen-generator (what `regen` runs)
+      const std::string args = "generate '" + (kSource / s.model).string() + "' --out '" + (out / "h").string() +
+                               "' --name " + s.id + " --params " + s.params + constraints;
+      const auto r = out == run1 ? run_mbgen(out, args) : mbgen::test::run_generator(out, args);
       ASSERT_EQ(r.code, 0) << r.err;
     }
   }
@@ -63,11 +66,9 @@ TEST(Regen, FreshGenerationReproducesGeneratedFolder) {
     EXPECT_EQ(a, slurp(kSource / "generated" / f)) << "generated/" << f.string()
                                                    << " is stale: cmake --build build --target regen";
   }
-  // everything under generated/ but the build files is produced by the regeneration
-  std::set<fs::path> checked_in = files_under(kSource / "generated");
-  checked_in.erase("CMakeLists.txt");
-  checked_in.erase("shipped.txt");
-  EXPECT_EQ(checked_in, fresh);
+  // everything under generated/ is produced by the regeneration (its build
+  // rules and list live in cmake/ and models/, so the folder can be deleted)
+  EXPECT_EQ(files_under(kSource / "generated"), fresh);
 }
 
 TEST(Regen, BannerNamesVersionModelAndHashButNoPathOrDate) {

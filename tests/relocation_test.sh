@@ -36,7 +36,7 @@ cd "$work"
 "$prefix/bin/mbgen" chinup --out "$work/chinup" >"$work/chinup.txt" 2>"$work/chinup.err"
 "$prefix/bin/mbgen" gait --out "$work/gait" >"$work/gait.txt" 2>"$work/gait.err"
 "$prefix/bin/mbgen" generate "$prefix/share/mbgen/models/chinup14.yaml" --out "$work/gen" >"$work/gen.txt" 2>"$work/gen.err"
-for f in chinup/chinup_C.csv gait/gait_joint_loads.csv gen/chinup14.hpp gen/chinup14/inverse_dynamics.hpp; do
+for f in chinup/chinup_C.csv chinup/chinup_summary.csv gait/gait.csv gen/chinup14.hpp gen/chinup14/inverse_dynamics.hpp; do
   if [ ! -s "$work/$f" ]; then
     echo "relocation: $f was not written; the runs printed:"
     cat "$work"/*.err

@@ -2,6 +2,7 @@
 // by the derivation tests.
 #pragma once
 
+#include "evaluator.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
 

@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include <unistd.h>
 
@@ -40,6 +41,18 @@ int run(int argc, char** argv, const std::vector<AddVerb>& verbs) {
   app.set_version_flag("--version", MBGEN_VERSION);
   int result = kExitOk;
   for (AddVerb add : verbs) add(app, result);
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* verb : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || verb->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + verb->get_name();
+    }
+    if (!known) {
+      std::cerr << "mbgen: error: unknown verb '" << argv[1] << "' (verbs: " << names << "; mbgen --help)\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -1,5 +1,6 @@
 #include "chinup_report.hpp"
 
+#include "atomic_file.hpp"
 #include "csv.hpp"
 #include "plot.hpp"
 
