@@ -11,7 +11,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 # Timings of the symbolic derivations.
 add_executable(derivation_bench derivation_bench.cpp)
 target_link_libraries(derivation_bench PRIVATE mbgen::cli mbgen_warnings)
-target_include_directories(derivation_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # test_models.hpp
+target_include_directories(derivation_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_models.hpp
 
 # Model writers shared by the benchmark tools.
 add_library(mbgen_bench_models STATIC urdf_writer.cpp mjcf_writer.cpp chain_model.cpp)
@@ -93,5 +93,5 @@ endif()
 # Wall time of forward simulations (runtime/mbgen/simulate.hpp).
 add_executable(simulate_bench simulate_bench.cpp)
 target_link_libraries(simulate_bench PRIVATE mbgen::cli mbgen_warnings)
-target_include_directories(simulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(simulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(simulate_bench PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 // The generator's choice between the unrolled and the loop forward dynamics
 // (forward_dynamics_form), the tree order it factorises in, and the headers it
 // wrote: every shipped model unrolled, the big test models as loops.
+#include "paths.hpp"
 #include "forward_dynamics.hpp"
 #include "model_io.hpp"
 #include "test_models.hpp"
@@ -14,16 +15,12 @@
 
 namespace {
 
+using mbgen::test::slurp;
+
 namespace fs = std::filesystem;
 using mbgen::ForwardDynamicsForm;
-const fs::path kSource(MBGEN_SOURCE_DIR);
+const fs::path& kSource = mbgen::test::kSourceDir;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(ForwardDynamicsForm, ChainUpdateCountIsBinomial) {
   // a chain of n: sum over k of sum over i < k of (i + 1) = C(n + 1, 3)

@@ -2,6 +2,7 @@
 // loaders' seed corpus (tests/fuzz/corpus/) through the code the harnesses
 // drive: every input must end in a Model or a ModelError, and a model small
 // enough for fuzz_generate must emit its headers.
+#include "paths.hpp"
 #include "generate.hpp"
 #include "model_io.hpp"
 
@@ -16,15 +17,11 @@
 
 namespace {
 
+using mbgen::test::slurp;
+
 namespace fs = std::filesystem;
 const fs::path kFuzz = fs::path(MBGEN_SOURCE_DIR) / "tests" / "fuzz";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<fs::path> files_in(const fs::path& dir, const std::string& prefix = "") {
   std::vector<fs::path> out;

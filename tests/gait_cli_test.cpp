@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kData = fs::path(MBGEN_SOURCE_DIR) / "data" / "winter";
+const fs::path& kData = mbgen::test::kWinterDir;
 
 fs::path scratch(const std::string& name) { return mbgen::test::scratch("gait_cli_" + name); }
 

@@ -2,6 +2,7 @@
 // which models above kMaxUnrolledUpdates get, against the runtime's numeric forward
 // dynamics (RNEA + CRBA + Eigen LLT) at seeded random states, and its all-NaN answer
 // when a pivot is not positive.
+#include "paths.hpp"
 #include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
 #include "test_state.hpp"
@@ -60,7 +61,7 @@ struct Eigen::NumTraits<Counted> : Eigen::GenericNumTraits<double> {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kTestModels = fs::path(MBGEN_SOURCE_DIR) / "tests" / "models";
+const fs::path& kTestModels = mbgen::test::kTestModelsDir;
 
 // `fd(q, qd, tau)` from the header
 template <int N, class Fd>

@@ -1,6 +1,7 @@
 // The emitted forward_dynamics (M and V + G in one body, then an unrolled
 // L^T D L solve) and bias of every shipped model against the runtime's numeric
 // forward dynamics (RNEA + CRBA + Eigen LLT) at seeded random states.
+#include "paths.hpp"
 #include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
 #include "test_state.hpp"
@@ -26,7 +27,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kModels = fs::path(MBGEN_SOURCE_DIR) / "models";
+const fs::path& kModels = mbgen::test::kModelsDir;
 
 // `fd(q, qd, tau)` and `bias(q, qd)` from the header
 template <int N, class Fd, class Bias>

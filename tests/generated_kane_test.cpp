@@ -2,6 +2,7 @@
 // emitted Newton-Euler/CRBA functions of the same header (a = M,
 // (b + c) qd = V, f = -G) and against the in-process Kane derivation run
 // through CompiledProgram.
+#include "paths.hpp"
 #include "evaluator.hpp"
 #include "kane.hpp"
 #include "model_io.hpp"
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using mbgen::test::State;
 
-const fs::path kModels = fs::path(MBGEN_SOURCE_DIR) / "models";
+const fs::path& kModels = mbgen::test::kModelsDir;
 
 template <int N>
 struct KaneFns {

@@ -3,6 +3,7 @@
 // positions and velocities along smooth motions; the Jacobians reproduce the
 // velocities and, weighted by mass and gravity, the emitted gravity vector;
 // the values equal the in-process derivation run through CompiledProgram.
+#include "paths.hpp"
 #include "evaluator.hpp"
 #include "kinematics.hpp"
 #include "model_io.hpp"
@@ -31,7 +32,7 @@ namespace fs = std::filesystem;
 using mbgen::test::State;
 using Eigen::Vector3d;
 
-const fs::path kModels = fs::path(MBGEN_SOURCE_DIR) / "models";
+const fs::path& kModels = mbgen::test::kModelsDir;
 
 // A generated model's kinematics at double, as callables (symbolic headers bind p).
 template <int N, int B>

@@ -2,6 +2,7 @@
 // reference derived in-process from the same model files; plus the identities
 // that tie the emitted functions together, other scalar types, and the
 // symbolic-parameter header serving several subjects.
+#include "paths.hpp"
 #include "evaluator.hpp"
 #include "lagrange.hpp"
 #include "model_io.hpp"
@@ -29,7 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using mbgen::test::State;
 
-const fs::path kModels = fs::path(MBGEN_SOURCE_DIR) / "models";
+const fs::path& kModels = mbgen::test::kModelsDir;
 
 template <int N>
 Eigen::Matrix<double, N, 1> vec(const std::vector<double>& v) {

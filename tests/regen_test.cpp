@@ -16,7 +16,7 @@ using mbgen::test::run_mbgen;
 using mbgen::test::scratch;
 using mbgen::test::slurp;
 
-const fs::path kSource(MBGEN_SOURCE_DIR);
+const fs::path& kSource = mbgen::test::kSourceDir;
 
 struct Shipped {
   std::string id, model, params;

@@ -1,6 +1,7 @@
 // Malformed input the fixtures do not cover: missing and oversized files,
 // too many bodies, deep nesting, random bytes, truncated and mutated files.
 // Every outcome must be a Model or a ModelError: never a crash, hang or other exception.
+#include "paths.hpp"
 #include "model_io.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,8 @@
 
 namespace {
 
+using mbgen::test::slurp;
+
 const std::string kModels = MBGEN_SOURCE_DIR "/models/";
 
 std::string temp_path(const std::string& suffix) {
@@ -26,12 +29,6 @@ std::string write(const std::string& path, const std::string& text) {
   return path;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // load and report "ok", "ModelError: ..." or "other: ..."
 std::string outcome(const std::string& path) {

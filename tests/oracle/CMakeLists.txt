@@ -52,7 +52,7 @@ file(GENERATE OUTPUT ${gen}/oracle_headers.inc CONTENT "${includes}")
 file(GENERATE OUTPUT ${gen}/oracle_cases.inc CONTENT "${inc}")
 
 add_executable(mbgen_oracle_tests oracle_test.cpp ${headers})
-target_include_directories(mbgen_oracle_tests PRIVATE ${gen} ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(mbgen_oracle_tests PRIVATE ${gen} ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(mbgen_oracle_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json Eigen3::Eigen mbgen_warnings)
 target_compile_features(mbgen_oracle_tests PRIVATE cxx_std_17)
 target_compile_definitions(mbgen_oracle_tests PRIVATE MBGEN_ORACLE_EXE="$<TARGET_FILE:urdf_oracle>")

@@ -1,6 +1,8 @@
 // Running the real `mbgen` binary from tests.
 #pragma once
 
+#include "paths.hpp"
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -15,13 +17,6 @@ struct Outcome {
   int code = -1;
   std::string out, err;
 };
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// A fresh scratch folder under the build tree.
 inline std::filesystem::path scratch(const std::string& name) {
