@@ -79,10 +79,11 @@ def compile_time(args, include_dir, model, reps):
         f.write('#include "%s.hpp"\n' % model)
         f.write("namespace m = mbgen::models::%s;\n" % model)
         f.write("using V = Eigen::Matrix<double, m::kDof, 1>;\n")
-        f.write("template Eigen::Matrix<double, m::kDof, m::kDof> m::mass_matrix<double>(const V&);\n")
-        f.write("template V m::coriolis<double>(const V&, const V&);\n")
-        f.write("template V m::gravity<double>(const V&);\n")
-        f.write("template V m::inverse_dynamics<double>(const V&, const V&, const V&);\n")
+        f.write("using B = Eigen::MatrixBase<V>;\n")
+        f.write("template Eigen::Matrix<double, m::kDof, m::kDof> m::mass_matrix<V>(const B&);\n")
+        f.write("template V m::coriolis<V, V>(const B&, const B&);\n")
+        f.write("template V m::gravity<V>(const B&);\n")
+        f.write("template V m::inverse_dynamics<V, V, V>(const B&, const B&, const B&);\n")
     cmd = ["g++", "-std=c++17", "-O2", "-I", include_dir, "-I", "/usr/include/eigen3", "-c", tu,
            "-o", os.path.join(args.work, "compile_%s.o" % model)]
     runs = [run_child(cmd) for _ in range(reps)]

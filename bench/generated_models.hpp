@@ -24,14 +24,14 @@ namespace mbgen::bench {
     using Vec = Eigen::Matrix<double, kDof, 1>;                                                        \
     using Mat = Eigen::Matrix<double, kDof, kDof>;                                                     \
     static Vec inverse_dynamics(const Vec& q, const Vec& qd, const Vec& qdd) {                         \
-      return mbgen::models::ID::inverse_dynamics<double>(q, qd, qdd);                                  \
+      return mbgen::models::ID::inverse_dynamics(q, qd, qdd);                                  \
     }                                                                                                  \
-    static Mat mass_matrix(const Vec& q) { return mbgen::models::ID::mass_matrix<double>(q); }         \
-    static Vec coriolis(const Vec& q, const Vec& qd) { return mbgen::models::ID::coriolis<double>(q, qd); } \
-    static Vec gravity(const Vec& q) { return mbgen::models::ID::gravity<double>(q); }                 \
-    static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::ID::bias<double>(q, qd); }    \
+    static Mat mass_matrix(const Vec& q) { return mbgen::models::ID::mass_matrix(q); }         \
+    static Vec coriolis(const Vec& q, const Vec& qd) { return mbgen::models::ID::coriolis(q, qd); } \
+    static Vec gravity(const Vec& q) { return mbgen::models::ID::gravity(q); }                 \
+    static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::ID::bias(q, qd); }    \
     static Vec forward_dynamics(const Vec& q, const Vec& qd, const Vec& tau) {                         \
-      return mbgen::models::ID::forward_dynamics<double>(q, qd, tau);                                  \
+      return mbgen::models::ID::forward_dynamics(q, qd, tau);                                  \
     }                                                                                                  \
   }
 
@@ -51,18 +51,18 @@ struct Generated_chinup14_sym {
   static constexpr int kDof = mbgen::models::chinup14_sym::kDof;
   using Vec = Eigen::Matrix<double, kDof, 1>;
   using Mat = Eigen::Matrix<double, kDof, kDof>;
-  static inline mbgen::models::chinup14_sym::Parameters params{};  ///< set from the Model before timing
+  static inline mbgen::models::chinup14_sym::Parameters<> params{};  ///< set from the Model before timing
   static Vec inverse_dynamics(const Vec& q, const Vec& qd, const Vec& qdd) {
-    return mbgen::models::chinup14_sym::inverse_dynamics<double>(q, qd, qdd, params);
+    return mbgen::models::chinup14_sym::inverse_dynamics(q, qd, qdd, params);
   }
-  static Mat mass_matrix(const Vec& q) { return mbgen::models::chinup14_sym::mass_matrix<double>(q, params); }
+  static Mat mass_matrix(const Vec& q) { return mbgen::models::chinup14_sym::mass_matrix(q, params); }
   static Vec coriolis(const Vec& q, const Vec& qd) {
-    return mbgen::models::chinup14_sym::coriolis<double>(q, qd, params);
+    return mbgen::models::chinup14_sym::coriolis(q, qd, params);
   }
-  static Vec gravity(const Vec& q) { return mbgen::models::chinup14_sym::gravity<double>(q, params); }
-  static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::chinup14_sym::bias<double>(q, qd, params); }
+  static Vec gravity(const Vec& q) { return mbgen::models::chinup14_sym::gravity(q, params); }
+  static Vec bias(const Vec& q, const Vec& qd) { return mbgen::models::chinup14_sym::bias(q, qd, params); }
   static Vec forward_dynamics(const Vec& q, const Vec& qd, const Vec& tau) {
-    return mbgen::models::chinup14_sym::forward_dynamics<double>(q, qd, tau, params);
+    return mbgen::models::chinup14_sym::forward_dynamics(q, qd, tau, params);
   }
 };
 

@@ -85,8 +85,6 @@ void for_each_sample(const Boundary& b, int samples, F f) {
   }
 }
 
-Eigen::Matrix<double, dyn::kDof, 1> fixed(const Eigen::VectorXd& v) { return v; }
-
 }  // namespace
 
 Boundary read_boundary(const std::string& model_path, const Model& model) {
@@ -123,7 +121,7 @@ Result run(const Model& model, const Boundary& b, int samples) {
     tr.q.row(k) = plan.q(t).transpose();
     tr.qd.row(k) = plan.qd(t).transpose();
     tr.qdd.row(k) = plan.qdd(t).transpose();
-    tr.tau.row(k) = dyn::inverse_dynamics(fixed(plan.q(t)), fixed(plan.qd(t)), fixed(plan.qdd(t)), p).transpose();
+    tr.tau.row(k) = dyn::inverse_dynamics(tr.q.row(k), tr.qd.row(k), tr.qdd.row(k), p).transpose();  // rows, no copies
     lq_cost = plan.cost();
   });
   tr.power = joint_powers(tr.tau, tr.qd);

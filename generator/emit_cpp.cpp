@@ -242,7 +242,9 @@ class Emitter {
       throw std::invalid_argument("emit: unknown symbol " + name);
     inputs_.insert(input);
     if (input == "p") return {"S(" + name + ")", Prec::kAtom};
-    return {name, Prec::kAtom};
+    if (input == "t") return {name, Prec::kAtom};
+    // q[k] as q(k): coefficient access that any Eigen vector expression has
+    return {input + "(" + name.substr(input.size() + 1, name.size() - input.size() - 2) + ")", Prec::kAtom};
   }
 
   static std::string wrap(const Printed& p, Prec needed) {

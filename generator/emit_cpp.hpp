@@ -54,7 +54,8 @@ class EmitCache {
 /// Emits the statements computing `outputs` from the temporaries of `program`
 /// they depend on. Temporaries are `const S tN`, numbered in emission order;
 /// sin/cos temporaries keep their names (s3, c3). Inputs are the program's
-/// free symbols, printed by name (q[k], qd[k], qdd[k], tau[k], the time t; parameters p.* as S(p.*)).
+/// free symbols: q[k], qd[k], qdd[k] and tau[k] printed as q(k), qd(k), qdd(k), tau(k) (any Eigen
+/// vector expression has them), the time t by name and parameters p.* as S(p.*).
 /// `cache`, if given, must have been used with this program only; the output is
 /// the same with or without it.
 EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, EmitCache* cache = nullptr);

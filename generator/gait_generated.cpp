@@ -64,7 +64,7 @@ PointMotion body_origin(const PointMotion& com, const AngleMotion& a, const Eige
 
 }  // namespace
 
-ComOffsets com_offsets(const leg::Parameters& p) {
+ComOffsets com_offsets(const leg::Parameters<>& p) {
   ComOffsets c;
   const std::array<int, kNumSegments> bodies = {kFootBody, kShankBody, kThighBody};
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -74,11 +74,11 @@ ComOffsets com_offsets(const leg::Parameters& p) {
   return c;
 }
 
-LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres) {
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, JointCentres centres) {
   return winter_leg_state(k, p, centres, com_offsets(p));
 }
 
-LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres,
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, JointCentres centres,
                           const ComOffsets& data_com) {
   const AngleMotion& foot = k.segment[0];
   const AngleMotion& shank = k.segment[1];
@@ -118,7 +118,7 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, Jo
   return x;
 }
 
-LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters& p, const Load& load) {
+LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters<>& p, const Load& load) {
   const auto poses = leg::body_poses(q, p);
   const auto jw = leg::angular_jacobians(q, p);
   // the load point as a point fixed in the foot at this instant
@@ -131,7 +131,7 @@ LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters&
          jw[kFootBody].transpose() * Eigen::Vector3d(0.0, 0.0, load.M);
 }
 
-ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters& p) {
+ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters<>& p) {
   const auto poses = leg::body_poses(q, p);
   ChainLoads l;
   l[0] = {planar_rotation(poses[kShankBody]) * tau.segment<2>(kAnkleX), tau[kAnkle]};
@@ -140,12 +140,12 @@ ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const 
   return l;
 }
 
-ChainLoads generated_joint_loads(const LegState& x, const Load& external, const leg::Parameters& p) {
+ChainLoads generated_joint_loads(const LegState& x, const Load& external, const leg::Parameters<>& p) {
   const LegVector tau = leg::inverse_dynamics(x.q, x.qd, x.qdd, p) - foot_load_generalized_force(x.q, p, external);
   return joint_loads_from_tau(x.q, tau, p);
 }
 
-std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters& p) {
+std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters<>& p) {
   const auto poses = leg::body_poses(q, p);
   return {poses[kFootBody].topRightCorner<2, 1>(), poses[kShankBody].topRightCorner<2, 1>(),
           poses[kThighBody].topRightCorner<2, 1>()};
@@ -158,11 +158,11 @@ ChainLoads moments_about(const ChainLoads& loads, const std::array<Eigen::Vector
   return out;
 }
 
-std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres) {
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters<>& p, JointCentres centres) {
   return run_generated(s, p, centres, com_offsets(p));
 }
 
-std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres,
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters<>& p, JointCentres centres,
                                       const ComOffsets& data_com) {
   std::vector<ChainLoads> loads;
   loads.reserve(s.kinematics.size());
@@ -176,7 +176,7 @@ std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Paramete
   return loads;
 }
 
-leg::Parameters load_leg_parameters(const std::string& path) {
+leg::Parameters<> load_leg_parameters(const std::string& path) {
   const Model model = load_model(path);
   bool same = model.bodies.size() == leg::kBodyNames.size() && model.coordinate_names().size() == leg::kJointNames.size();
   for (std::size_t b = 0; same && b < model.bodies.size(); ++b) same = model.bodies[b].name == leg::kBodyNames[b];

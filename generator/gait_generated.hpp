@@ -36,7 +36,7 @@ enum class JointCentres {
 using ComOffsets = std::array<Eigen::Vector2d, kNumSegments>;
 
 /// \brief The CoM offsets (x, y of `com`) of the foot, shank and thigh in `p`.
-ComOffsets com_offsets(const leg::Parameters& p);
+ComOffsets com_offsets(const leg::Parameters<>& p);
 
 /// \brief q, qd, qdd of winter_leg for one frame of Winter's data.
 ///
@@ -57,28 +57,28 @@ ComOffsets com_offsets(const leg::Parameters& p);
 /// \param p: model parameters (the thigh and shank lengths are the knee_x and ankle_x origins).
 /// \param data_com: for kComs, where Winter's CoM sits in each body (com_offsets(p) for
 ///        the human leg; the human leg's also for a prosthetic one, whose own CoM differs).
-LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres,
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, JointCentres centres,
                           const ComOffsets& data_com);
 
 /// \brief winter_leg_state with Winter's CoMs at the model's own (data_com = com_offsets(p)).
-LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters& p, JointCentres centres);
+LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, JointCentres centres);
 
 /// \brief Generalized force of a load on the foot: \f$Q = J_p^T F + J_\omega^T M\f$.
 /// \param load: force (N) at a world point and a free moment (N m).
-LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters& p, const Load& load);
+LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters<>& p, const Load& load);
 
 /// \brief Joint loads in Winter's convention from the generalized forces tau (N, N m):
 /// hip = (tau_hip_x, tau_hip_y, tau_thigh); knee = R_thigh (tau_knee_x, tau_knee_y), tau_knee;
 /// ankle = R_shank (tau_ankle_x, tau_ankle_y), tau_ankle. Each acts on the distal part.
-ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters& p);
+ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters<>& p);
 
 /// \brief Route 2 at one instant: \f$\tau = M\ddot q + V + G - Q_{ext}\f$ from the
 /// generated inverse_dynamics, turned into [ankle, knee, hip] loads about the model's
 /// joints (the origins of foot, shank and thigh).
-ChainLoads generated_joint_loads(const LegState& x, const Load& external, const leg::Parameters& p);
+ChainLoads generated_joint_loads(const LegState& x, const Load& external, const leg::Parameters<>& p);
 
 /// \brief The model's ankle, knee and hip: the world origins of foot, shank and thigh (m).
-std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters& p);
+std::array<Eigen::Vector2d, kNumSegments> model_joint_centres(const LegVector& q, const leg::Parameters<>& p);
 
 /// \brief The same loads with each moment taken about `centre` instead of `from`:
 /// \f$M_c = M + (o - c)\times F\f$ with o = from, c = centre, F unchanged (the load on the
@@ -91,17 +91,17 @@ ChainLoads moments_about(const ChainLoads& loads, const std::array<Eigen::Vector
 /// \brief Route 2 over the stride: one ChainLoads per frame, moments about Winter's joint
 /// centres (the markers), as Table A.5 and route 1 take them.
 /// \param data_com: as for winter_leg_state (used by kComs only).
-std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p, JointCentres centres,
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters<>& p, JointCentres centres,
                                       const ComOffsets& data_com);
 
 /// \brief run_generated with Winter's CoMs at the model's own (data_com = com_offsets(p)).
-std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters& p,
+std::vector<ChainLoads> run_generated(const WinterStride& s, const leg::Parameters<>& p,
                                       JointCentres centres = JointCentres::kComs);
 
 /// \brief Parameters of a winter_leg-shaped model file (e.g. the prosthetic leg).
 /// \throw ModelError on a bad file; std::invalid_argument if its bodies or joints
 ///        differ from winter_leg's (names, order).
-leg::Parameters load_leg_parameters(const std::string& path);
+leg::Parameters<> load_leg_parameters(const std::string& path);
 
 /// \brief The largest load at one joint over a set of frames.
 struct PeakLoad {

@@ -24,10 +24,96 @@ const std::map<std::string, std::string>& input_docs() {
       {"q", "q: joint positions (rad or m), kDof"},
       {"qd", "qd: joint velocities, kDof"},
       {"qdd", "qdd: joint accelerations, kDof"},
-      {"t", "t: time (s), converted to S (never deduced from t: S comes from q, or is double)"},
+      {"t", "t: time (s), of q's scalar type (never deduced from t)"},
+      {"t only", "t: time (s), converted to S (never deduced from t: S is double unless given)"},
       {"tau", "tau: joint forces (N) and torques (N m), kDof"},
-      {"p", "p: model parameters (see Parameters)"}};
+      {"p", "p: model parameters (see Parameters), of scalar type P"},
+      {"p unread", "p: model parameters (see Parameters); not read, as the result depends on t alone"}};
   return docs;
+}
+
+bool is_vector_input(const std::string& in) { return in == "q" || in == "qd" || in == "qdd" || in == "tau"; }
+
+// The template parameter of a vector input: DerivedQ, DerivedQd, DerivedQdd, DerivedTau.
+std::string derived_type(const std::string& in) {
+  std::string name = "Derived" + in;
+  name[7] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[7])));
+  return name;
+}
+
+// How an emitted function takes its inputs and names its scalar S.
+struct Signature {
+  std::string template_params;  ///< inside template <...>
+  std::string scalar;           ///< S as the return type spells it
+  std::string args;
+  std::string docs;             ///< \tparam and \param lines
+  std::string prologue;         ///< using S = ..., the static_asserts and the size check
+};
+
+// Vector inputs are any Eigen vector expressions (Matrix, Map, segment, column) of
+// kDof entries with one scalar type, q's; with parameters S is the common type of
+// that scalar and P. A function of t alone keeps template <class S = double>.
+Signature signature(const FunctionSpec& spec, ParamMode mode) {
+  std::vector<std::string> vectors;
+  for (const std::string& in : spec.inputs)
+    if (is_vector_input(in)) vectors.push_back(in);
+  const bool symbolic = mode == ParamMode::kSymbolic;
+  if (!vectors.empty() && vectors.front() != "q")
+    throw std::logic_error("emit: " + spec.name + " takes vectors but not q first");
+  Signature sig;
+  const std::string sq = vectors.empty() ? "S" : "typename DerivedQ::Scalar";
+  std::vector<std::string> params;
+  if (vectors.empty()) params.emplace_back("class S = double");
+  for (const std::string& v : vectors) params.push_back("class " + derived_type(v));
+  if (symbolic) params.emplace_back(vectors.empty() ? "class P = double" : "class P");
+  for (std::size_t i = 0; i < params.size(); ++i) sig.template_params += (i ? ", " : "") + params[i];
+  sig.scalar = symbolic && !vectors.empty() ? "detail::CommonScalar<" + sq + ", P>" : sq;
+
+  std::vector<std::string> inputs = spec.inputs;
+  if (symbolic) inputs.emplace_back("p");
+  std::string vector_list;
+  for (const std::string& v : vectors) vector_list += (vector_list.empty() ? "" : ", ") + derived_type(v);
+  if (vectors.empty()) {
+    sig.docs += "/// \\tparam S: the scalar type of t and the result, double unless given\n";
+    if (symbolic) sig.docs += "/// \\tparam P: the parameters' scalar type\n";
+  } else {
+    sig.docs += vectors.size() == 1
+                    ? "/// \\tparam DerivedQ: an Eigen vector expression (Matrix, Map, segment, column) of kDof\n"
+                      "/// entries, fixed or dynamic size\n"
+                    : fmt::format("/// \\tparam {}: Eigen vector expressions (Matrix, Map, segment,\n"
+                                  "/// column) of kDof entries, fixed or dynamic size, all of q's scalar type\n",
+                                  vector_list);
+    if (symbolic)
+      sig.docs += "/// \\tparam P: the parameters' scalar type; S is the common type of q's scalar and P\n"
+                  "/// (Eigen::ScalarBinaryOpTraits), e.g. an automatic-differentiation type with double q\n";
+  }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::string& in = inputs[i];
+    sig.args += i ? ", " : "";
+    if (in == "p") sig.args += "const Parameters<P>& p";
+    else if (in == "t") sig.args += fmt::format("const {}& t", vectors.empty() ? "std::enable_if_t<true, S>" : sq);
+    else sig.args += fmt::format("const Eigen::MatrixBase<{}>& {}", derived_type(in), in);
+    const std::string doc = in == "t" && vectors.empty() ? "t only" : in == "p" && vectors.empty() ? "p unread" : in;
+    sig.docs += (i ? "\n" : "") + std::string("/// \\param ") + input_docs().at(doc);
+  }
+  if (vectors.empty()) return sig;
+
+  // the static_asserts name the argument; a dynamic size is checked at run time
+  sig.prologue = "  using S = " + sig.scalar + ";\n";
+  std::string sizes;
+  for (const std::string& v : vectors) {
+    const std::string d = derived_type(v);
+    sig.prologue += fmt::format(
+        "  static_assert(detail::kIsDofVector<{}>, \"{} must be a vector of kDof entries (fixed or dynamic size)\");\n", d, v);
+    if (v != "q")
+      sig.prologue += fmt::format(
+          "  static_assert(std::is_same_v<typename {}::Scalar, typename DerivedQ::Scalar>, \"{} must have q's scalar type\");\n",
+          d, v);
+    sizes += (sizes.empty() ? "" : " && ") + v + ".size() == kDof";
+  }
+  sig.prologue += fmt::format("  eigen_assert({} && \"{}: {} must have kDof entries\");\n", sizes, spec.name,
+                              vectors.size() > 1 ? "the vectors" : "q");
+  return sig;
 }
 
 std::string ops_text(const OpCount& o) {
@@ -92,31 +178,32 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   outputs.insert(outputs.end(), spec.extra.begin(), spec.extra.end());
   const EmittedBody body = emit_body(program, outputs, &cache);
 
+  const Signature sig = signature(spec, mode);
   std::vector<std::string> inputs = spec.inputs;
   if (mode == ParamMode::kSymbolic) inputs.emplace_back("p");
-  std::string args, docs, unused;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const std::string& in = inputs[i];
-    args += i ? ", " : "";
-    args += in == "p"   ? std::string("const Parameters& p")
-            : in == "t" ? std::string("const std::enable_if_t<true, S>& t")  // not deduced: S from q, or double
-                        : fmt::format("const Eigen::Matrix<S, kDof, 1>& {}", in);
-    docs += (i ? "\n" : "") + std::string("/// \\param ") + input_docs().at(in);
+  std::string unused;
+  for (const std::string& in : inputs) {
     const auto& own = spec.template_inputs;
     if (!body.uses(in) && std::find(own.begin(), own.end(), in) == own.end())
       unused += fmt::format("  static_cast<void>({});\n", in);
   }
+  const bool time_only = std::none_of(spec.inputs.begin(), spec.inputs.end(), is_vector_input);
+  if (time_only && body.uses("p"))  // its docs say that p is not read
+    throw std::logic_error("emit: " + spec.name + " of t alone reads the parameters");
   const std::string element = fmt::format("Eigen::Matrix<S, {}, {}>", spec.shape.rows, spec.shape.cols);
+  const std::string returned = fmt::format("Eigen::Matrix<{}, {}, {}>", sig.scalar, spec.shape.rows, spec.shape.cols);
   std::map<std::string, std::string> values{
-      {"BRIEF", spec.brief}, {"PARAM_DOCS", docs}, {"RETURN_DOC", spec.return_doc},
-      {"OPS", ops_doc(body.ops, spec.template_ops)}, {"NAME", spec.name}, {"ARGS", args}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
+      {"BRIEF", spec.brief}, {"PARAM_DOCS", sig.docs}, {"RETURN_DOC", spec.return_doc},
+      {"OPS", ops_doc(body.ops, spec.template_ops)}, {"TEMPLATE_PARAMS", sig.template_params}, {"NAME", spec.name},
+      {"ARGS", sig.args}, {"PROLOGUE", sig.prologue}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
   values.insert(spec.template_values.begin(), spec.template_values.end());
   const std::string file =
       !spec.template_file.empty() ? spec.template_file : spec.shape.per_body ? "array_function.in" : "function.in";
   if (spec.shape.per_body) {
     values.emplace("ELEMENT_TYPE", element);
+    values.emplace("RETURN_TYPE", fmt::format("std::array<{}, kBodies>", returned));
   } else {
-    values.emplace("RETURN_TYPE", element);
+    values.emplace("RETURN_TYPE", returned);
     values.emplace("RESULT_TYPE", element);
     if (spec.template_file.empty()) values.emplace("PRE", spec.pre);  // a template of its own states its own
   }

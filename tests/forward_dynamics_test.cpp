@@ -34,9 +34,13 @@ TEST(ForwardDynamics, ModelInvertsInverseDynamics) {
 TEST(ForwardDynamics, GeneratedInvertsInverseDynamics) {
   namespace arm2 = mbgen::models::arm2;
   using Vec = Eigen::Matrix<double, arm2::kDof, 1>;
+  const auto mass_matrix = [](const auto& q) { return arm2::mass_matrix(q); };
+  const auto inverse_dynamics = [](const auto& q, const auto& qd, const auto& qdd) {
+    return arm2::inverse_dynamics(q, qd, qdd);
+  };
   const Vec q(0.3, -0.7), qd(1.0, 0.5), qdd(-2.0, 3.0);
-  const Vec tau = arm2::inverse_dynamics<double>(q, qd, qdd);
-  const auto r = mbgen::forward_dynamics(arm2::mass_matrix<double>, arm2::inverse_dynamics<double>, q, qd, tau);
+  const Vec tau = arm2::inverse_dynamics(q, qd, qdd);
+  const auto r = mbgen::forward_dynamics(mass_matrix, inverse_dynamics, q, qd, tau);
   ASSERT_TRUE(r.ok()) << mbgen::describe(r.status);
   EXPECT_LT((r.qdd - qdd).norm(), mbgen::tol::kExactTol);
 }
@@ -44,12 +48,16 @@ TEST(ForwardDynamics, GeneratedInvertsInverseDynamics) {
 TEST(ForwardDynamics, NonFiniteInputIsReported) {
   namespace arm2 = mbgen::models::arm2;
   using Vec = Eigen::Matrix<double, arm2::kDof, 1>;
+  const auto mass_matrix = [](const auto& q) { return arm2::mass_matrix(q); };
+  const auto inverse_dynamics = [](const auto& q, const auto& qd, const auto& qdd) {
+    return arm2::inverse_dynamics(q, qd, qdd);
+  };
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   for (const Vec& bad : {Vec(nan, 0.0), Vec(0.0, inf)}) {
     const Vec zero = Vec::Zero();
-    for (const auto& r : {mbgen::forward_dynamics(arm2::mass_matrix<double>, arm2::inverse_dynamics<double>, bad, zero, zero),
-                          mbgen::forward_dynamics(arm2::mass_matrix<double>, arm2::inverse_dynamics<double>, zero, bad, zero),
-                          mbgen::forward_dynamics(arm2::mass_matrix<double>, arm2::inverse_dynamics<double>, zero, zero, bad)}) {
+    for (const auto& r : {mbgen::forward_dynamics(mass_matrix, inverse_dynamics, bad, zero, zero),
+                          mbgen::forward_dynamics(mass_matrix, inverse_dynamics, zero, bad, zero),
+                          mbgen::forward_dynamics(mass_matrix, inverse_dynamics, zero, zero, bad)}) {
       EXPECT_EQ(r.status, ForwardDynamicsStatus::kNonFiniteInput);
       EXPECT_TRUE(r.qdd.allFinite());
     }

@@ -48,7 +48,7 @@ LegState synthetic_state(double t) {
 }
 
 // route 1's input from the model's own emitted kinematics
-gait::ChainFrame chain_frame(const LegState& x, const leg::Parameters& p, const gait::Load& external) {
+gait::ChainFrame chain_frame(const LegState& x, const leg::Parameters<>& p, const gait::Load& external) {
   const auto poses = leg::body_poses(x.q, p);
   const auto com = leg::com_positions(x.q, p);
   const auto acc = leg::com_accelerations(x.q, x.qd, x.qdd, p);
@@ -63,7 +63,7 @@ gait::ChainFrame chain_frame(const LegState& x, const leg::Parameters& p, const 
   return f;
 }
 
-std::array<gait::SegmentParams, gait::kNumSegments> segment_params(const leg::Parameters& p) {
+std::array<gait::SegmentParams, gait::kNumSegments> segment_params(const leg::Parameters<>& p) {
   std::array<gait::SegmentParams, gait::kNumSegments> s;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const auto b = static_cast<std::size_t>(kChainBodies[k]);
@@ -86,7 +86,7 @@ void expect_loads_near(const gait::ChainLoads& a, const gait::ChainLoads& b, dou
 // the same balance: on a noise-free motion of the model they agree to round-off.
 TEST(GaitGeneratedSynthetic, Route2EqualsRoute1WithExternalLoad) {
   for (const char* model : {"winter_leg.yaml", "winter_leg_prosthetic.yaml"}) {
-    const leg::Parameters p = gait::load_leg_parameters(std::string(MBGEN_SOURCE_DIR "/models/") + model);
+    const leg::Parameters<> p = gait::load_leg_parameters(std::string(MBGEN_SOURCE_DIR "/models/") + model);
     for (double t = 0.0; t < 1.1; t += 0.137) {
       const LegState x = synthetic_state(t);
       // a ground-like force and free moment at a point fixed in the foot (its CoM plus an offset)
@@ -104,7 +104,7 @@ TEST(GaitGeneratedSynthetic, Route2EqualsRoute1WithExternalLoad) {
 // is the gravity torque of the distal segments, M = sum m g (c_x - p_x) (CCW +,
 // mass ahead of the joint), as in gait_fbd_test's hand-solved case.
 TEST(GaitGeneratedStatic, MomentsAreGravityTorques) {
-  const leg::Parameters p = leg::default_parameters();
+  const leg::Parameters<> p = leg::default_parameters();
   LegState x = synthetic_state(0.3);
   x.qd.setZero();
   x.qdd.setZero();
@@ -130,7 +130,7 @@ TEST(GaitGeneratedStatic, MomentsAreGravityTorques) {
 // The phantoms put the model's knee and ankle on Winter's markers.
 TEST(GaitGeneratedWinter, PhantomsPlaceJointCentresOnMarkers) {
   const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
-  const leg::Parameters p = leg::default_parameters();
+  const leg::Parameters<> p = leg::default_parameters();
   for (std::size_t i = 0; i < s.frame.size(); i += 7) {
     const LegState x = gait::winter_leg_state(s.kinematics[i], p, gait::JointCentres::kMarkers);
     const auto poses = leg::body_poses(x.q, p);
@@ -145,7 +145,7 @@ TEST(GaitGeneratedWinter, PhantomsPlaceJointCentresOnMarkers) {
 // point, here 5-15 mm off: route 1 with its joints at those points agrees to round-off,
 // so moments_about has the sign of "load on the distal segment".
 TEST(GaitGeneratedSynthetic, MomentsAboutOffsetCentresEqualRoute1) {
-  const leg::Parameters p = leg::default_parameters();
+  const leg::Parameters<> p = leg::default_parameters();
   const std::array<Eigen::Vector2d, gait::kNumSegments> offset = {
       Eigen::Vector2d(0.012, -0.005), Eigen::Vector2d(-0.008, 0.015), Eigen::Vector2d(0.010, 0.007)};
   for (double t = 0.0; t < 1.1; t += 0.137) {
@@ -172,8 +172,8 @@ TEST(GaitGeneratedSynthetic, MomentsAboutOffsetCentresEqualRoute1) {
 // the prosthetic), the body frames stay where the human leg's put them.
 TEST(GaitGeneratedWinter, ComModeReproducesTableA3) {
   const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
-  const leg::Parameters p = leg::default_parameters();
-  leg::Parameters moved = p;
+  const leg::Parameters<> p = leg::default_parameters();
+  leg::Parameters<> moved = p;
   for (int b : kChainBodies) moved.com[static_cast<std::size_t>(b)][0] *= 1.2;
   for (std::size_t i = 0; i < s.frame.size(); ++i) {
     const gait::FrameKinematics& k = s.kinematics[i];
@@ -208,9 +208,9 @@ TEST(GaitGeneratedWinter, ComModeReproducesTableA3) {
 // of change: masses and inertias, CoMs kept).
 TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
   const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
-  const leg::Parameters human = leg::default_parameters();
-  const leg::Parameters light = [&] {
-    leg::Parameters l = human;
+  const leg::Parameters<> human = leg::default_parameters();
+  const leg::Parameters<> light = [&] {
+    leg::Parameters<> l = human;
     for (std::size_t seg = 0; seg < 2; ++seg) {  // foot and shank
       const auto b = static_cast<std::size_t>(kChainBodies[seg]);
       l.mass[b] *= 0.391;
@@ -218,7 +218,7 @@ TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
     }
     return l;
   }();
-  for (const leg::Parameters* p : {&human, &light}) {
+  for (const leg::Parameters<>* p : {&human, &light}) {
     const std::vector<gait::ChainLoads> route2 =
         gait::run_generated(s, *p, gait::JointCentres::kComs, gait::com_offsets(human));
     for (std::size_t i = 0; i < s.frame.size(); ++i) {
@@ -235,7 +235,7 @@ TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
 // (data/winter/README.md gives their numbers).
 TEST(GaitGeneratedWinter, WithinTargetsOfTableA5) {
   const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
-  const leg::Parameters p = leg::default_parameters();
+  const leg::Parameters<> p = leg::default_parameters();
   const std::array<std::pair<gait::JointCentres, const char*>, 3> modes = {
       {{gait::JointCentres::kComs, "com"}, {gait::JointCentres::kMarkers, "markers"},
        {gait::JointCentres::kFixedLengths, "fixed"}}};

@@ -51,12 +51,16 @@ struct Emitted {
 };
 
 const Emitted<chain3::kDof, chain3::kConstraints> kChain3{
-    &chain3::constraint_phi<double>, &chain3::constraint_jacobian<double>, &chain3::constraint_bias<double>,
+    [](const auto& q, const double& t) { return chain3::constraint_phi(q, t); },
+    [](const auto& q) { return chain3::constraint_jacobian(q); },
+    [](const auto& q, const auto& qd) { return chain3::constraint_bias(q, qd); },
     &chain3::constraint_phi_t<double>, &chain3::constraint_phi_tt<double>, chain3::kConstraintNames,
     chain3::kConstraintHolonomic};
 
 const Emitted<every::kDof, every::kConstraints> kEvery{
-    &every::constraint_phi<double>, &every::constraint_jacobian<double>, &every::constraint_bias<double>,
+    [](const auto& q, const double& t) { return every::constraint_phi(q, t); },
+    [](const auto& q) { return every::constraint_jacobian(q); },
+    [](const auto& q, const auto& qd) { return every::constraint_bias(q, qd); },
     &every::constraint_phi_t<double>, &every::constraint_phi_tt<double>, every::kConstraintNames,
     every::kConstraintHolonomic};
 

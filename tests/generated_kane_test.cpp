@@ -41,10 +41,16 @@ struct KaneFns {
   std::function<Q(const Q&)> gravity;
 };
 
-#define MBGEN_KANE(ns)                                                                                   \
-  KaneFns<ns::kDof> {                                                                                    \
-    &ns::kane_a<double>, &ns::kane_b<double>, &ns::kane_c<double>, &ns::kane_f<double>,                  \
-        &ns::mass_matrix<double>, &ns::coriolis<double>, &ns::gravity<double>                            \
+// each as a generic lambda: a function template has no address without its arguments
+#define MBGEN_KANE(ns)                                                                                  \
+  KaneFns<ns::kDof> {                                                                                   \
+    [](const auto& q) { return ns::kane_a(q); },                                                        \
+        [](const auto& q, const auto& qd) { return ns::kane_b(q, qd); },                                \
+        [](const auto& q, const auto& qd) { return ns::kane_c(q, qd); },                                \
+        [](const auto& q) { return ns::kane_f(q); },                                                    \
+        [](const auto& q) { return ns::mass_matrix(q); },                                               \
+        [](const auto& q, const auto& qd) { return ns::coriolis(q, qd); },                              \
+        [](const auto& q) { return ns::gravity(q); }                                                    \
   }
 
 template <int N>
@@ -104,7 +110,7 @@ TEST(GeneratedKane, Chinup14) { expect_kane(load("chinup14.yaml"), MBGEN_KANE(mb
 TEST(GeneratedKane, SymbolicHeaderOtherSubject) {
   namespace m = mbgen::models::chinup14_sym;
   const mbgen::Model model = load("chinup14.yaml", "B");
-  const m::Parameters p = mbgen::parameters_from_model<m::Parameters>(model);
+  const m::Parameters<> p = mbgen::parameters_from_model<m::Parameters>(model);
   using Q = Eigen::Matrix<double, m::kDof, 1>;
   const KaneFns<m::kDof> fn{[&p](const Q& q) { return m::kane_a(q, p); },
                             [&p](const Q& q, const Q& qd) { return m::kane_b(q, qd, p); },

@@ -47,11 +47,18 @@ struct KinematicsFns {
   std::function<Q(const Q&)> gravity;
 };
 
+// each as a generic lambda: a function template has no address without its arguments
 #define MBGEN_KINEMATICS(ns)                                                                                  \
   KinematicsFns<ns::kDof, ns::kBodies> {                                                                      \
-    &ns::body_poses<double>, &ns::com_positions<double>, &ns::angular_velocities<double>,                     \
-        &ns::com_velocities<double>, &ns::angular_accelerations<double>, &ns::com_accelerations<double>,      \
-        &ns::com_jacobians<double>, &ns::angular_jacobians<double>, &ns::gravity<double>                      \
+    [](const auto& q) { return ns::body_poses(q); },                                                          \
+        [](const auto& q) { return ns::com_positions(q); },                                                   \
+        [](const auto& q, const auto& qd) { return ns::angular_velocities(q, qd); },                          \
+        [](const auto& q, const auto& qd) { return ns::com_velocities(q, qd); },                              \
+        [](const auto& q, const auto& qd, const auto& qdd) { return ns::angular_accelerations(q, qd, qdd); }, \
+        [](const auto& q, const auto& qd, const auto& qdd) { return ns::com_accelerations(q, qd, qdd); },     \
+        [](const auto& q) { return ns::com_jacobians(q); },                                                   \
+        [](const auto& q) { return ns::angular_jacobians(q); },                                               \
+        [](const auto& q) { return ns::gravity(q); }                                                          \
   }
 
 template <int N>
@@ -178,7 +185,7 @@ TEST(GeneratedKinematics, Chinup14) {
 TEST(GeneratedKinematics, SymbolicHeaderOtherSubject) {
   namespace m = mbgen::models::chinup14_sym;
   const mbgen::Model model = load("chinup14.yaml", "A");
-  const m::Parameters p = mbgen::parameters_from_model<m::Parameters>(model);
+  const m::Parameters<> p = mbgen::parameters_from_model<m::Parameters>(model);
   using Q = Eigen::Matrix<double, m::kDof, 1>;
   const KinematicsFns<m::kDof, m::kBodies> f{
       [&p](const Q& q) { return m::body_poses(q, p); },

@@ -131,13 +131,13 @@ TEST(Generated, OtherScalarTypes) {
   const State s = mbgen::test::random_state(rng, 14, 1.0);
   const auto q = vec<14>(s.q), qd = vec<14>(s.qd), qdd = vec<14>(s.qdd);
   const Eigen::Matrix<double, 14, 14> mass = m::mass_matrix(q);
-  const Eigen::Matrix<float, 14, 14> mass_f = m::mass_matrix<float>(q.cast<float>());
+  const Eigen::Matrix<float, 14, 14> mass_f = m::mass_matrix(q.cast<float>());
   EXPECT_LT((mass_f.cast<double>() - mass).norm(), mbgen::tol::kFloatVsDouble * (1 + mass.norm()));
 
   using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 14, 1>>;
   Eigen::Matrix<Dual, 14, 1> qdd_dual;
   for (int i = 0; i < 14; ++i) qdd_dual[i] = Dual(qdd[i], 14, i);
-  const Eigen::Matrix<Dual, 14, 1> tau = m::inverse_dynamics<Dual>(q.cast<Dual>(), qd.cast<Dual>(), qdd_dual);
+  const Eigen::Matrix<Dual, 14, 1> tau = m::inverse_dynamics(q.cast<Dual>(), qd.cast<Dual>(), qdd_dual);
   for (int i = 0; i < 14; ++i)
     EXPECT_LT((tau[i].derivatives().transpose() - mass.row(i)).norm(), mbgen::tol::kSymbolicVsReference * (1 + mass.norm()));
 }

@@ -284,9 +284,9 @@ int run_gait(const GaitOptions& opt) {
     stride = gait::load_winter(opt.data_dir);
     if (opt.prosthetic) {
       study.model = opt.prosthetic_model.empty() ? kDefaultProsthetic : opt.prosthetic_model;
-      const gait::leg::Parameters p = gait::load_leg_parameters(study.model);
+      const gait::leg::Parameters<> p = gait::load_leg_parameters(study.model);
       // the body frames follow the human leg's CoMs (the data's); the prosthetic's own CoMs move with them
-      const gait::leg::Parameters human = gait::leg::default_parameters();
+      const gait::leg::Parameters<> human = gait::leg::default_parameters();
       study.human = gait::run_generated(stride, human, centres.mode);
       study.prosthetic = gait::run_generated(stride, p, centres.mode, gait::com_offsets(human));
     }

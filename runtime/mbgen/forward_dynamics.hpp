@@ -125,8 +125,10 @@ inline ForwardDynamicsResult<Eigen::Dynamic> forward_dynamics(const Model& model
   return solve_forward_dynamics<Eigen::Dynamic>(M, h, tau);
 }
 
-/// \brief Forward dynamics of a generated model (numeric parameters):
-/// `forward_dynamics(models::arm2::mass_matrix<double>, models::arm2::inverse_dynamics<double>, q, qd, tau)`.
+/// \brief Forward dynamics of a generated model (numeric parameters), its function templates
+/// passed as generic lambdas: `forward_dynamics([](const auto& q) { return arm2::mass_matrix(q); },
+/// [](const auto& q, const auto& qd, const auto& qdd) { return arm2::inverse_dynamics(q, qd, qdd); }, q, qd, tau)`
+/// with arm2 = models::arm2.
 /// \param mass_matrix: callable q -> M(q), NQ x NQ
 /// \param inverse_dynamics: callable (q, qd, qdd) -> tau; evaluated at qdd = 0 it gives V + G
 /// \param q: joint positions, NQ
