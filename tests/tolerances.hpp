@@ -65,6 +65,12 @@ inline constexpr double kPrintedDigits = 1e-15;
 /// Model files that state l/sqrt(12) to 12 significant digits.
 inline constexpr double kTwelveDigits = 1e-10;
 
+/// The value part of an Eigen::AutoDiffScalar evaluation of generated code against the
+/// double call, relative to 1 + |tau|_inf: the same operations in the same order, so
+/// equal unless a compiler fuses a*b + c into an FMA in one and not the other (clang's
+/// -ffp-contract=on on an FMA target), a few ulp of the O(1e2..1e3) terms.
+inline constexpr double kAutoDiffValue = 1e-13;
+
 /// The same generated code evaluated in float instead of double: float's
 /// epsilon 1.2e-7 times the few hundred roundings of a mass-matrix entry.
 inline constexpr double kFloatVsDouble = 1e-5;
