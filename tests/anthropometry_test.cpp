@@ -1,5 +1,6 @@
 // The embedded de Leva table against data/anthropometry/deleva1996.csv, and
 // the chin-up model's scaling checked against the table by independent sums.
+#include "paths.hpp"
 #include "anthropometry.hpp"
 #include "model_io.hpp"
 #include "tolerances.hpp"
@@ -19,7 +20,7 @@ using mbgen::Model;
 using mbgen::Sex;
 using mbgen::tol::kRoundoff;
 
-const std::string kChinup = MBGEN_SOURCE_DIR "/models/chinup14.yaml";
+const std::string kChinup = mbgen::test::model_path("chinup14.yaml");
 
 std::vector<std::string> split_fields(const std::string& line, std::size_t n) {
   std::vector<std::string> f;

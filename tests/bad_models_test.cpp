@@ -1,6 +1,7 @@
 // Every validation failure of both loaders: the message names the file, the
 // line (marked in each fixture with "# <- error" or "<!-- error -->") and the
 // element.
+#include "paths.hpp"
 #include "model_io.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,7 @@
 
 namespace {
 
-const std::string kBad = MBGEN_SOURCE_DIR "/tests/models/bad/";
+const std::string kBad = (mbgen::test::kTestModelsDir / "bad").string() + "/";
 
 // 1-based line of the error marker, 0 when the fixture has none
 int marked_line(const std::string& path) {

@@ -18,7 +18,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kModel = std::string(MBGEN_SOURCE_DIR) + "/models/chinup14.yaml";
+const std::string kModel = mbgen::test::model_path("chinup14.yaml");
 constexpr double kDeg = M_PI / 180.0;
 
 mbgen::Model subject(const char* s) {

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using mbgen::test::run_mbgen;
 using mbgen::test::scratch;
 
-const std::string kModels = MBGEN_SOURCE_DIR "/models/";
+using mbgen::test::model_path;
 
 struct Case {
   const char* what;
@@ -33,16 +33,16 @@ std::string with_out(std::string args, const fs::path& dir) {
 
 TEST(CliErrors, EveryUsageErrorIsOneFormatAndExitTwo) {
   const std::vector<Case> cases = {
-      {"CLI11 check", "generate " + kModels + "arm2.yaml --out OUT --params symbolc", "--params"},
-      {"CLI11 required", "generate " + kModels + "arm2.yaml", "--out is required"},
-      {"CLI11 unknown option", "validate " + kModels + "arm2.yaml --frobnicate", "--frobnicate"},
+      {"CLI11 check", "generate " + model_path("arm2.yaml") + " --out OUT --params symbolc", "--params"},
+      {"CLI11 required", "generate " + model_path("arm2.yaml"), "--out is required"},
+      {"CLI11 unknown option", "validate " + model_path("arm2.yaml") + " --frobnicate", "--frobnicate"},
       {"no verb", "", "subcommand"},
       {"unknown verb", "frobnicate", "frobnicate"},
       {"chinup number", "chinup --t2 abc --out OUT", "--t2"},
       {"chinup final number", "chinup --final elbow=x --out OUT", "--final elbow"},
       {"gait joint centres", "gait --joint-centres bogus --out OUT", "--joint-centres"},
       {"gait data folder", "gait --data /no/such/folder --out OUT", "/no/such/folder"},
-      {"simulate value", "simulate " + kModels + "arm2.yaml --t 0.1 --q0 shoulder=1x --out OUT", "not a finite number"},
+      {"simulate value", "simulate " + model_path("arm2.yaml") + " --t 0.1 --q0 shoulder=1x --out OUT", "not a finite number"},
   };
   for (const Case& c : cases) {
     const fs::path dir = scratch("cli_errors");
@@ -71,23 +71,23 @@ TEST(CliErrors, OutNamingAFileFailsBeforeAnyDerivation) {
   const fs::path dir = scratch("cli_errors_out_file");
   const fs::path file = dir / "plain";
   std::ofstream(file) << "not a folder\n";
-  for (const std::string& verb : {"generate " + kModels + "chinup14.yaml", std::string("chinup"), std::string("gait"),
-                                 "simulate " + kModels + "arm2.yaml --t 0.1",
-                                 "kinematics " + kModels + "leg3.yaml --motion /no/such.csv"}) {
+  for (const std::string& verb : {"generate " + model_path("chinup14.yaml"), std::string("chinup"), std::string("gait"),
+                                 "simulate " + model_path("arm2.yaml") + " --t 0.1",
+                                 "kinematics " + model_path("leg3.yaml") + " --motion /no/such.csv"}) {
     const auto r = run_mbgen(dir, verb + " --out '" + file.string() + "'");
     EXPECT_EQ(r.code, 2) << verb << ": " << r.err;
     EXPECT_NE(r.err.find("mbgen: error: --out '" + file.string() + "': exists and is not a folder"), std::string::npos)
         << verb << ": " << r.err;
     EXPECT_EQ(r.err.find("mbgen generate:"), std::string::npos) << verb << ": derived before checking --out";
   }
-  const auto r = run_mbgen(dir, "generate " + kModels + "arm2.yaml --out '" + (file / "below").string() + "'");
+  const auto r = run_mbgen(dir, "generate " + model_path("arm2.yaml") + " --out '" + (file / "below").string() + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("cannot be created"), std::string::npos) << r.err;
 }
 
 TEST(CliErrors, FileStemThatIsNoIdentifierAsksForName) {
   const fs::path dir = scratch("cli_errors_stem");
-  fs::copy_file(kModels + "arm2.yaml", dir / "my-arm.yaml");
+  fs::copy_file(model_path("arm2.yaml"), dir / "my-arm.yaml");
   const auto r = run_mbgen(dir, "generate '" + (dir / "my-arm.yaml").string() + "' --out '" + (dir / "out").string() + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("stem 'my-arm' is not a C++ identifier: pass --name"), std::string::npos) << r.err;

@@ -171,7 +171,7 @@ TEST(GaitCli, ProstheticWritesDifferencesAndPeaks) {
   }
   // a file that is not a winter_leg model is refused before anything is written
   const fs::path out3 = dir / "out3";
-  const Outcome bad = run(dir, "gait --prosthetic '" MBGEN_SOURCE_DIR "/models/leg3.yaml' --out '" + out3.string() + "'");
+  const Outcome bad = run(dir, "gait --prosthetic '" + mbgen::test::model_path("leg3.yaml") + "' --out '" + out3.string() + "'");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("not a winter_leg model"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(out3));

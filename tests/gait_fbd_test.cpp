@@ -1,5 +1,6 @@
 // Route 1 (free-body diagrams): hand-solved statics, exact balance on a synthetic
 // analytic motion, power balance, and acceptance against Winter's Table A.5.
+#include "paths.hpp"
 #include "gait_fbd.hpp"
 #include "tolerances.hpp"
 #include "winter_data.hpp"
@@ -183,7 +184,7 @@ TEST(GaitFbd, ErrorStatsOverSelectedFrames) {
 
 // (c) Acceptance: route 1 on Winter's data reproduces his Table A.5 over frames 1-96.
 TEST(GaitFbdWinter, ReproducesTableA5) {
-  const auto s = mbgen::gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const auto s = mbgen::gait::load_winter(mbgen::test::kWinterDir.string());
   ASSERT_EQ(s.frame.size(), 106u);
   EXPECT_EQ(mbgen::gait::comparison_phase(28), "stance");
   EXPECT_EQ(mbgen::gait::comparison_phase(70), "swing");

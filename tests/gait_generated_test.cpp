@@ -1,6 +1,7 @@
 // Route 2 (generated winter_leg dynamics): exact agreement with route 1 on a motion
 // built from the model itself, hand-solvable statics, the moment transfer, the
 // CoM-matched coordinates, and acceptance against Winter's Table A.5.
+#include "paths.hpp"
 #include "gait_fbd.hpp"
 #include "gait_generated.hpp"
 #include "tolerances.hpp"
@@ -86,7 +87,7 @@ void expect_loads_near(const gait::ChainLoads& a, const gait::ChainLoads& b, dou
 // the same balance: on a noise-free motion of the model they agree to round-off.
 TEST(GaitGeneratedSynthetic, Route2EqualsRoute1WithExternalLoad) {
   for (const char* model : {"winter_leg.yaml", "winter_leg_prosthetic.yaml"}) {
-    const leg::Parameters<> p = gait::load_leg_parameters(std::string(MBGEN_SOURCE_DIR "/models/") + model);
+    const leg::Parameters<> p = gait::load_leg_parameters(mbgen::test::model_path(model));
     for (double t = 0.0; t < 1.1; t += 0.137) {
       const LegState x = synthetic_state(t);
       // a ground-like force and free moment at a point fixed in the foot (its CoM plus an offset)
@@ -129,7 +130,7 @@ TEST(GaitGeneratedStatic, MomentsAreGravityTorques) {
 
 // The phantoms put the model's knee and ankle on Winter's markers.
 TEST(GaitGeneratedWinter, PhantomsPlaceJointCentresOnMarkers) {
-  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const gait::WinterStride s = gait::load_winter(mbgen::test::kWinterDir.string());
   const leg::Parameters<> p = leg::default_parameters();
   for (std::size_t i = 0; i < s.frame.size(); i += 7) {
     const LegState x = gait::winter_leg_state(s.kinematics[i], p, gait::JointCentres::kMarkers);
@@ -171,7 +172,7 @@ TEST(GaitGeneratedSynthetic, MomentsAboutOffsetCentresEqualRoute1) {
 // acceleration. With another CoM in the model (data_com from the human leg, as for
 // the prosthetic), the body frames stay where the human leg's put them.
 TEST(GaitGeneratedWinter, ComModeReproducesTableA3) {
-  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const gait::WinterStride s = gait::load_winter(mbgen::test::kWinterDir.string());
   const leg::Parameters<> p = leg::default_parameters();
   leg::Parameters<> moved = p;
   for (int b : kChainBodies) moved.com[static_cast<std::size_t>(b)][0] *= 1.2;
@@ -207,7 +208,7 @@ TEST(GaitGeneratedWinter, ComModeReproducesTableA3) {
 // placed by the human leg's CoMs, for a lighter shank and foot (the prosthetic's kind
 // of change: masses and inertias, CoMs kept).
 TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
-  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const gait::WinterStride s = gait::load_winter(mbgen::test::kWinterDir.string());
   const leg::Parameters<> human = leg::default_parameters();
   const leg::Parameters<> light = [&] {
     leg::Parameters<> l = human;
@@ -234,7 +235,7 @@ TEST(GaitGeneratedWinter, ComModeEqualsRoute1) {
 // for comparison only: a rigid model on the markers cannot follow Winter's CoMs
 // (data/winter/README.md gives their numbers).
 TEST(GaitGeneratedWinter, WithinTargetsOfTableA5) {
-  const gait::WinterStride s = gait::load_winter(MBGEN_SOURCE_DIR "/data/winter");
+  const gait::WinterStride s = gait::load_winter(mbgen::test::kWinterDir.string());
   const leg::Parameters<> p = leg::default_parameters();
   const std::array<std::pair<gait::JointCentres, const char*>, 3> modes = {
       {{gait::JointCentres::kComs, "com"}, {gait::JointCentres::kMarkers, "markers"},

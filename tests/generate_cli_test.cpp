@@ -24,7 +24,7 @@ using mbgen::test::run_mbgen;
 using mbgen::test::scratch;
 using mbgen::test::slurp;
 
-const std::string kArm2 = MBGEN_SOURCE_DIR "/models/arm2.yaml";
+const std::string kArm2 = mbgen::test::model_path("arm2.yaml");
 
 std::string shell_quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 

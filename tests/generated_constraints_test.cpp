@@ -7,6 +7,7 @@
 // are also the central differences of the emitted Phi, B qd and Phi_t; and the
 // constrained solvers fed by the emitted functions give the qdd and lambda of
 // the numeric route.
+#include "paths.hpp"
 #include "constraint_io.hpp"
 #include "model_io.hpp"
 #include "test_models.hpp"
@@ -34,7 +35,7 @@ namespace {
 namespace chain3 = mbgen::models::chain3_constrained;
 namespace every = mbgen::models::arm3d_every_kind;
 
-const std::string kSource = MBGEN_SOURCE_DIR;
+const std::string kSource = mbgen::test::kSourceDir.string();
 
 /// The emitted constraint functions of one model, instantiated for double.
 template <int N, int M>

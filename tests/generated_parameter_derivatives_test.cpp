@@ -2,6 +2,7 @@
 // (Parameters<Eigen::AutoDiffScalar>) and double states: the value is the double
 // call's, and the derivative with respect to a body's mass matches a central
 // finite difference of the double call.
+#include "paths.hpp"
 #include "model_io.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
@@ -90,7 +91,7 @@ TEST(GeneratedParameterDerivatives, InverseDynamicsByMassMatchesFiniteDifference
 TEST(GeneratedParameterDerivatives, AutoDiffParametersStartUnseeded) {
   namespace m = mbgen::models::chinup14_sym;
   const mbgen::Model model =
-      mbgen::load_model((std::filesystem::path(MBGEN_SOURCE_DIR) / "models" / "chinup14.yaml").string());
+      mbgen::load_model(mbgen::test::model_path("chinup14.yaml"));
   const auto p = m::default_parameters();
   for (const m::Parameters<Ad>& pa : {m::default_parameters<Ad>(), mbgen::parameters_from_model<m::Parameters, Ad>(model)})
     for (std::size_t b = 0; b < p.mass.size(); ++b) {

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using mbgen::test::run_mbgen;
 using mbgen::test::scratch;
 
-const std::string kLeg3 = std::string(MBGEN_SOURCE_DIR) + "/models/leg3.yaml";
+const std::string kLeg3 = mbgen::test::model_path("leg3.yaml");
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }

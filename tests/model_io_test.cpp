@@ -1,5 +1,6 @@
 // Loading the shipped models and the URDF/YAML conventions, by cross-checks:
 // URDF vs an equivalent YAML file, hand-derived values, the documented example.
+#include "paths.hpp"
 #include "model_io.hpp"
 #include "tolerances.hpp"
 
@@ -20,11 +21,11 @@ using mbgen::tol::kPrintedDigits;
 using mbgen::tol::kRoundoff;
 using mbgen::tol::kTwelveDigits;
 
-const std::string kModels = MBGEN_SOURCE_DIR "/models/";
-const std::string kFixtures = MBGEN_SOURCE_DIR "/tests/models/";
+using mbgen::test::model_path;
+const std::string kFixtures = mbgen::test::kTestModelsDir.string() + "/";
 
 TEST(LoadModel, UrdfAndEquivalentYamlGiveTheSameModel) {
-  const Model u = mbgen::load_model(kModels + "arm3d.urdf");
+  const Model u = mbgen::load_model(model_path("arm3d.urdf"));
   const Model y = mbgen::load_model(kFixtures + "arm3d.yaml");
   EXPECT_EQ(u.name, "arm3d");
   ASSERT_EQ(u.bodies.size(), y.bodies.size());
@@ -77,9 +78,9 @@ TEST(LoadModel, UrdfConventions) {
 TEST(LoadModel, GravityOptionOverridesBothFormats) {
   LoadOptions o;
   o.gravity = Eigen::Vector3d(1.0, 2.0, 3.0);
-  EXPECT_EQ(mbgen::load_model(kModels + "arm3d.urdf", o).gravity, *o.gravity);
-  EXPECT_EQ(mbgen::load_model(kModels + "arm2.yaml", o).gravity, *o.gravity);
-  EXPECT_EQ(mbgen::load_model(kModels + "arm2.yaml").gravity, Eigen::Vector3d(0.0, -9.81, 0.0));
+  EXPECT_EQ(mbgen::load_model(model_path("arm3d.urdf"), o).gravity, *o.gravity);
+  EXPECT_EQ(mbgen::load_model(model_path("arm2.yaml"), o).gravity, *o.gravity);
+  EXPECT_EQ(mbgen::load_model(model_path("arm2.yaml")).gravity, Eigen::Vector3d(0.0, -9.81, 0.0));
 }
 
 TEST(LoadModel, UnknownExtensionIsAnError) {
@@ -88,7 +89,7 @@ TEST(LoadModel, UnknownExtensionIsAnError) {
 
 // arm2: values stated in the task, and the CoM at q = 0 and q = (pi/2, -pi/2) by hand
 TEST(ShippedModels, Arm2ByHand) {
-  const Model m = mbgen::load_model(kModels + "arm2.yaml");
+  const Model m = mbgen::load_model(model_path("arm2.yaml"));
   EXPECT_EQ(m.coordinate_names(), (std::vector<std::string>{"shoulder", "elbow"}));
   ASSERT_EQ(m.bodies.size(), 3u);
   EXPECT_EQ(m.bodies[1].inertia(2, 2), 0.2);
@@ -105,7 +106,7 @@ TEST(ShippedModels, Arm2ByHand) {
 }
 
 TEST(ShippedModels, Leg3RodInertia) {
-  const Model m = mbgen::load_model(kModels + "leg3.yaml");
+  const Model m = mbgen::load_model(model_path("leg3.yaml"));
   EXPECT_EQ(m.coordinate_names(), (std::vector<std::string>{"hip", "knee", "ankle"}));
   EXPECT_EQ(m.gravity, Eigen::Vector3d(0.0, -9.81, 0.0));
   const double length[] = {0.4222, 0.434, 0.2581}, mass[] = {10.7894, 3.5113, 0.9417};
@@ -124,7 +125,7 @@ TEST(ShippedModels, Leg3RodInertia) {
 
 // The example in models/README.md is a valid model; measured lengths win.
 TEST(ShippedModels, ReadmeExampleLoads) {
-  std::ifstream in(kModels + "README.md");
+  std::ifstream in(model_path("README.md"));
   std::stringstream text;
   text << in.rdbuf();
   const std::string s = text.str();
@@ -148,7 +149,7 @@ TEST(ShippedModels, ReadmeExampleLoads) {
 }
 
 TEST(ValidateModel, RejectsHandBuiltInconsistencies) {
-  Model m = mbgen::load_model(kModels + "arm2.yaml");
+  Model m = mbgen::load_model(model_path("arm2.yaml"));
   EXPECT_NO_THROW(mbgen::validate_model(m));
   Model asym = m;
   asym.bodies[1].inertia(0, 1) = 0.01;  // I(1,0) stays 0

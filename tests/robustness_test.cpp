@@ -17,7 +17,7 @@ namespace {
 
 using mbgen::test::slurp;
 
-const std::string kModels = MBGEN_SOURCE_DIR "/models/";
+using mbgen::test::model_path;
 
 std::string temp_path(const std::string& suffix) {
   return std::string(MBGEN_BINARY_DIR "/robustness_") +
@@ -141,7 +141,7 @@ TEST(Robustness, RandomBytes) {
 TEST(Robustness, TruncatedAndMutatedShippedModels) {
   std::mt19937 rng(7);
   for (const char* m : {"chinup14.yaml", "arm3d.urdf", "leg3.yaml"}) {
-    const std::string text = slurp(kModels + m);
+    const std::string text = slurp(model_path(m));
     const std::string ext = std::string(m).substr(std::string(m).rfind('.'));
     for (std::size_t cut = 0; cut < text.size(); cut += 23) {
       const std::string o = outcome(write(temp_path(ext), text.substr(0, cut)));

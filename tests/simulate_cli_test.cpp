@@ -15,9 +15,8 @@ namespace {
 using mbgen::test::run_mbgen;
 using mbgen::test::scratch;
 
-const std::string kModels = std::string(MBGEN_SOURCE_DIR) + "/models/";
-const std::string kChain = "'" + kModels + "chain3_constrained.yaml'";
-const std::string kLine = "'" + kModels + "chain3_line.constraints.yaml'";
+const std::string kChain = "'" + mbgen::test::model_path("chain3_constrained.yaml") + "'";
+const std::string kLine = "'" + mbgen::test::model_path("chain3_line.constraints.yaml") + "'";
 
 void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 

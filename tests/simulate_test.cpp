@@ -2,6 +2,7 @@
 // constrained chain keeps |Phi| small, satisfies the equations of motion at
 // every sample, the constraint forces do the prescribed-motion work, and the
 // two constrained methods agree along the run.
+#include "paths.hpp"
 #include "constraint_io.hpp"
 #include "model_io.hpp"
 #include "test_models.hpp"
@@ -13,7 +14,7 @@
 
 namespace {
 
-const std::string kModels = std::string(MBGEN_SOURCE_DIR) + "/models/";
+using mbgen::test::model_path;
 
 double energy(const mbgen::SimulationSample& s) { return s.kinetic + s.potential; }
 
@@ -27,7 +28,7 @@ double relative_energy_drift(const mbgen::SimulationResult& run) {
 }
 
 mbgen::SimulationResult free_chinup(double t_end) {
-  const mbgen::Model model = mbgen::load_model(kModels + "chinup14.yaml");
+  const mbgen::Model model = mbgen::load_model(model_path("chinup14.yaml"));
   EXPECT_EQ(model.dof(), 14);
   mbgen::test::Rng rng(14);
   mbgen::SimulationOptions o;
@@ -58,8 +59,8 @@ struct Chain {
 
 Chain report_chain() {
   Chain c;
-  c.model = mbgen::load_model(kModels + "chain3_constrained.yaml");
-  c.file = mbgen::load_constraints(kModels + "chain3_line.constraints.yaml", c.model);
+  c.model = mbgen::load_model(model_path("chain3_constrained.yaml"));
+  c.file = mbgen::load_constraints(model_path("chain3_line.constraints.yaml"), c.model);
   c.q0 = Eigen::VectorXd(3);
   c.qd0 = Eigen::VectorXd(3);
   const std::vector<std::string> names = c.model.coordinate_names();

@@ -15,10 +15,10 @@ CliRun run_mbgen(const std::string& args) {
   return mbgen::test::run_mbgen(mbgen::test::scratch("validate_cli_" + name), args);
 }
 
-const std::string kModels = MBGEN_SOURCE_DIR "/models/";
+using mbgen::test::model_path;
 
 TEST(ValidateCli, ListsCoordinatesInOrder) {
-  const CliRun r = run_mbgen("validate '" + kModels + "chinup14.yaml' --subject A");
+  const CliRun r = run_mbgen("validate '" + model_path("chinup14.yaml") + "' --subject A");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   const char* names[] = {"bar_x", "bar_z", "hand", "wrist", "elbow", "neck", "shoulder",
@@ -38,23 +38,23 @@ TEST(ValidateCli, ListsCoordinatesInOrder) {
 
 TEST(ValidateCli, EveryShippedModelIsValid) {
   for (const char* m : {"chinup14.yaml", "leg3.yaml", "arm2.yaml", "arm3d.urdf"}) {
-    const CliRun r = run_mbgen("validate '" + kModels + m + "'");
+    const CliRun r = run_mbgen("validate '" + model_path(m) + "'");
     EXPECT_EQ(r.code, 0) << m << ": " << r.err;
   }
   for (const char* s : {"A", "B", "C"}) {
-    const CliRun r = run_mbgen(std::string("validate '") + kModels + "chinup14.yaml' --subject " + s);
+    const CliRun r = run_mbgen(std::string("validate '") + model_path("chinup14.yaml") + "' --subject " + s);
     EXPECT_EQ(r.code, 0) << s << ": " << r.err;
   }
 }
 
 TEST(ValidateCli, GravityOption) {
-  const CliRun r = run_mbgen("validate '" + kModels + "arm3d.urdf' --gravity 0 -9.81 0");
+  const CliRun r = run_mbgen("validate '" + model_path("arm3d.urdf") + "' --gravity 0 -9.81 0");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("gravity: [0, -9.81, 0]"), std::string::npos) << r.out;
 }
 
 TEST(ValidateCli, InvalidModelExitsTwoWithMessage) {
-  const std::string bad = MBGEN_SOURCE_DIR "/tests/models/bad/two_parents.urdf";
+  const std::string bad = (mbgen::test::kTestModelsDir / "bad" / "two_parents.urdf").string();
   const CliRun r = run_mbgen("validate '" + bad + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(r.out.empty()) << r.out;
@@ -64,7 +64,7 @@ TEST(ValidateCli, InvalidModelExitsTwoWithMessage) {
 }
 
 TEST(ValidateCli, UnknownSubjectAndMissingFileExitTwo) {
-  CliRun r = run_mbgen("validate '" + kModels + "chinup14.yaml' --subject Z");
+  CliRun r = run_mbgen("validate '" + model_path("chinup14.yaml") + "' --subject Z");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("mbgen: error: "), std::string::npos);
   EXPECT_NE(r.err.find("unknown subject 'Z'"), std::string::npos) << r.err;
@@ -82,7 +82,7 @@ TEST(ValidateCli, NonFiniteGravityIsRejectedByComponent) {
   for (const Case& c : cases)
     for (const char* verb : {"validate", "generate"}) {
       const std::string out = std::string(MBGEN_BINARY_DIR "/validate_cli_gravity_out");
-      const CliRun r = run_mbgen(std::string(verb) + " '" + kModels + "arm2.yaml' " + c.args +
+      const CliRun r = run_mbgen(std::string(verb) + " '" + model_path("arm2.yaml") + "' " + c.args +
                                  (std::string(verb) == "generate" ? " --out '" + out + "'" : ""));
       EXPECT_EQ(r.code, 2) << verb << " " << c.args;
       EXPECT_EQ(r.err, c.message) << verb << " " << c.args;
@@ -97,7 +97,7 @@ TEST(ValidateCli, HelpAndUsageErrors) {
   EXPECT_NE(r.out.find("--gravity"), std::string::npos) << r.out;
   r = run_mbgen("validate");
   EXPECT_EQ(r.code, 2);
-  r = run_mbgen("validate '" + kModels + "arm2.yaml' --gravity 1 2");
+  r = run_mbgen("validate '" + model_path("arm2.yaml") + "' --gravity 1 2");
   EXPECT_EQ(r.code, 2);
 }
 
