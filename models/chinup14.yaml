@@ -80,28 +80,41 @@ joints:
 coordinates: [bar_x, bar_z, hand, wrist, elbow, neck, shoulder, waist,
               hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r]
 
-# Read by the chin-up planner, ignored by the model loader.
+# Read by the chin-up planner, ignored by the model loader (models/README.md,
+# "studies.chinup").
 studies:
   chinup:
     # Boundary conditions, reconstructed: the paper's PDF text lost the digits
     # 0 and 1 ("q3 [,6 ]", "q5 [,7 ]", "q7 [, 55 ]", "q9 [, 2 ]"). The reading
     # below is the self-consistent one: forearms tilted 60 deg, upper arms
-    # 60 + 170 = 230 deg from hanging, trunk and head at 230 + 155 = 385 deg,
-    # i.e. leaning back 25 deg from vertical; that puts the shoulders at bar
-    # height with the chin over the bar. (Reading q5 as 70 would put the
+    # 60 + 170 = 230 deg from hanging, trunk and head 155 deg further round,
+    # i.e. 385 deg = leaning back 25 deg from vertical; that puts the shoulders
+    # at bar height with the chin over the bar. (Reading q5 as 70 would put the
     # shoulders half a metre in front of the bar.)
-    # The planner interpolates the relative angles, so with shoulder = neck =
-    # +155 deg the trunk's absolute angle (hand + elbow + shoulder) runs from 0
-    # to 385 deg: it swings over the bar through a full turn on the way. The
-    # same final configuration with shoulder = neck = -205 deg keeps the trunk
-    # within 25 deg of hanging (mbgen chinup --final shoulder=-205 --final
-    # neck=-205); see the issue notes for the energies of both readings.
+    #
+    # The planner interpolates the relative angles, so the sign of the turn at
+    # the shoulder and neck decides the motion, not only the end posture; the
+    # two readings of the paper's 155 deg are the presets (mbgen chinup
+    # --preset NAME):
+    #   chinup         shoulder = neck = -205 deg, the paper's 155 less a full
+    #                  turn: the same final posture, reached with the trunk's
+    #                  absolute angle (hand + wrist + elbow + shoulder) going
+    #                  from 0 to 25 deg: a real chin-up. The default.
+    #   paper-literal  shoulder = neck = +155 deg as printed: the trunk's
+    #                  absolute angle runs from 0 to 385 deg, a giant swing
+    #                  over the bar through a full turn.
     t1: 0.0                  # s
     t2: 2.0                  # s
     initial:                 # q(t1) and qd(t1): every coordinate zero
       q: 0
       qd: 0
     final:                   # q(t2) in degrees for the hinges (bar_x, bar_z in m); qd(t2) = 0
-      q_deg: {bar_x: 0, bar_z: 0, hand: 60, wrist: 0, elbow: 170, neck: 155, shoulder: 155,
+      q_deg: {bar_x: 0, bar_z: 0, hand: 60, wrist: 0, elbow: 170,
               waist: 0, hip_l: 20, knee_l: 0, ankle_l: 60, hip_r: 20, knee_r: 0, ankle_r: 60}
       qd: 0
+    presets:                 # each sets the final coordinates it names
+      chinup:
+        final: {q_deg: {neck: -205, shoulder: -205}}
+      paper-literal:
+        final: {q_deg: {neck: 155, shoulder: 155}}
+    default_preset: chinup

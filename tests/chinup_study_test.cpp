@@ -7,6 +7,7 @@
 #include "model_io.hpp"
 #include "tolerances.hpp"
 
+#include <mbgen/lq_planner.hpp>
 #include <mbgen/rnea.hpp>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -29,14 +33,50 @@ mbgen::Model subject(const char* s) {
 
 TEST(ChinupStudy, BoundaryFromTheModelFile) {
   const mbgen::Model m = subject("C");
+  EXPECT_EQ(mbgen::chinup::preset_names(kModel), (std::vector<std::string>{"chinup", "paper-literal"}));
+  // default preset chinup: hand 60, elbow 170, neck -205, shoulder -205, hips 20, ankles 60 (deg), the rest 0
   const mbgen::chinup::Boundary b = mbgen::chinup::read_boundary(kModel, m);
   EXPECT_EQ(b.t1, 0.0);
   EXPECT_EQ(b.t2, 2.0);
-  EXPECT_TRUE(b.q1.isZero() && b.qd1.isZero() && b.qd2.isZero());
-  // hand 60, elbow 170, neck 155, shoulder 155, hips 20, ankles 60 (deg), the rest 0
+  EXPECT_TRUE(b.q1.isZero() && b.qd1.isZero() && b.qd2.isZero() && b.via.empty());
   Eigen::VectorXd expected = Eigen::VectorXd::Zero(14);
-  expected << 0, 0, 60, 0, 170, 155, 155, 0, 20, 0, 60, 20, 0, 60;
+  expected << 0, 0, 60, 0, 170, -205, -205, 0, 20, 0, 60, 20, 0, 60;
   EXPECT_LT((b.q2 - expected * kDeg).norm(), 1e-15);
+  EXPECT_EQ(mbgen::chinup::read_boundary(kModel, m, "chinup").q2, b.q2);
+  // paper-literal: the printed +155 deg, a full turn (360 deg) more at shoulder and neck
+  const mbgen::chinup::Boundary literal = mbgen::chinup::read_boundary(kModel, m, "paper-literal");
+  expected[5] = expected[6] = 155;
+  EXPECT_LT((literal.q2 - expected * kDeg).norm(), 1e-15);
+  EXPECT_THROW(mbgen::chinup::read_boundary(kModel, m, "nosuch"), std::invalid_argument);
+}
+
+// The studies.chinup presets are checked like the rest of the model file.
+TEST(ChinupStudy, BadPresetsAreModelErrors) {
+  const fs::path dir = mbgen::test::scratch("chinup_presets_bad");
+  const std::string text = mbgen::test::slurp(kModel);
+  const std::string key = "    default_preset: chinup\n";
+  const std::string chinup_final = "final: {q_deg: {neck: -205, shoulder: -205}}";
+  struct Case {
+    std::string from, to, message;
+  } cases[] = {{key, "    default_preset: nosuch\n", "no preset 'nosuch'"},
+               {key, "", "several presets: name one in default_preset"},
+               {key, key + "    presetz: 1\n", "presetz"},
+               {chinup_final, "final: {q_deg: {nek: -205}}", "'nek' is not a coordinate"},
+               {chinup_final, "finale: {}", "finale"}};
+  const mbgen::Model m = subject("C");
+  for (const Case& c : cases) {
+    std::string changed = text;
+    ASSERT_NE(changed.find(c.from), std::string::npos) << c.from;
+    changed.replace(changed.find(c.from), c.from.size(), c.to);
+    const fs::path file = dir / "chinup14.yaml";
+    std::ofstream(file) << changed;
+    try {
+      mbgen::chinup::read_boundary(file.string(), m);
+      ADD_FAILURE() << c.message;
+    } catch (const mbgen::ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ChinupStudy, PlanMeetsTheBoundaryStates) {
@@ -89,6 +129,114 @@ TEST(ChinupStudy, DeadHangBarForceIsTheWeight) {
   EXPECT_NEAR(r.trajectory.tau(2, 1), 67.0 * 9.81, mbgen::tol::kExact * 1e3);
   EXPECT_NEAR(r.trajectory.tau(2, 0), 0.0, mbgen::tol::kExact);
   EXPECT_NEAR(r.energies.absolute, 0.0, mbgen::tol::kExact);
+}
+
+// A sectional plan through two via points on the default chin-up: at 0.7 s the
+// elbow and shoulder are set, velocities free; at 1.4 s the hand is set and its
+// velocity given (10 deg/s), the other velocities free.
+mbgen::chinup::Boundary with_vias(const mbgen::Model& m) {
+  mbgen::chinup::Boundary b = mbgen::chinup::read_boundary(kModel, m);
+  const std::size_t n = static_cast<std::size_t>(m.dof());
+  mbgen::chinup::Via a{0.7, std::vector<std::optional<double>>(n), std::vector<std::optional<double>>(n)};
+  a.q[4] = 100 * kDeg;   // elbow
+  a.q[6] = -40 * kDeg;   // shoulder
+  mbgen::chinup::Via c{1.4, std::vector<std::optional<double>>(n), std::vector<std::optional<double>>(n)};
+  c.q[2] = 50 * kDeg;    // hand
+  c.qd[2] = 10 * kDeg;
+  b.via = {a, c};
+  return b;
+}
+
+TEST(ChinupStudy, WithoutViaPointsThePlanIsTheSingleSegment) {
+  const mbgen::Model m = subject("C");
+  const mbgen::chinup::Boundary b = mbgen::chinup::read_boundary(kModel, m);
+  Eigen::VectorXd x1(28), x2(28);
+  x1 << b.q1, b.qd1;
+  x2 << b.q2, b.qd2;
+  const mbgen::LqPlan single(b.t1, b.t2, x1, x2);
+  const mbgen::SectionalPlan p = mbgen::chinup::plan(b);
+  ASSERT_EQ(p.segments().size(), 1u);
+  for (double t : {0.0, 0.3, 1.0, 1.7, 2.0}) {
+    EXPECT_EQ(p.q(t), single.q(t)) << t;
+    EXPECT_EQ(p.qdd(t), single.qdd(t)) << t;
+  }
+  EXPECT_EQ(p.cost(), single.cost());
+}
+
+// The knots hold the named values, the unnamed coordinates the single-segment
+// plan's; q and qd are continuous across every knot, and qdd in every
+// coordinate whose knot velocity is free (the optimality condition).
+TEST(ChinupStudy, ViaPlanIsContinuousAcrossTheKnots) {
+  const mbgen::Model m = subject("C");
+  const mbgen::chinup::Boundary b = with_vias(m);
+  mbgen::chinup::Boundary plain = b;
+  plain.via.clear();
+  const mbgen::SectionalPlan single = mbgen::chinup::plan(plain);
+  const mbgen::SectionalPlan p = mbgen::chinup::plan(b);
+  ASSERT_EQ(p.segments().size(), 3u);
+  constexpr double h = mbgen::tol::kKnotStep;
+  for (std::size_t v = 0; v < b.via.size(); ++v) {
+    const double t = b.via[v].t;
+    const Eigen::VectorXd q = p.q(t), expected_q = single.q(t);
+    for (Eigen::Index i = 0; i < 14; ++i) {
+      const auto& set = b.via[v].q[static_cast<std::size_t>(i)];
+      EXPECT_NEAR(q[i], set ? *set : expected_q[i], mbgen::tol::kBoundary) << "knot " << v << " coordinate " << i;
+    }
+    const mbgen::LqPlan& before = p.segments()[v];
+    EXPECT_LT((before.q(t) - q).norm(), mbgen::tol::kBoundary) << "knot " << v;
+    // backward and forward differences of q and of qd across the knot
+    const Eigen::VectorXd qd_back = (q - p.q(t - h)) / h, qd_fwd = (p.q(t + h) - q) / h;
+    const Eigen::VectorXd qdd_back = (p.qd(t) - p.qd(t - h)) / h, qdd_fwd = (p.qd(t + h) - p.qd(t)) / h;
+    for (Eigen::Index i = 0; i < 14; ++i) {
+      EXPECT_NEAR(qd_back[i], qd_fwd[i], mbgen::tol::kKnotJump) << "qd, knot " << v << " coordinate " << i;
+      if (b.via[v].qd[static_cast<std::size_t>(i)]) continue;  // given velocity: qdd may jump
+      EXPECT_NEAR(qdd_back[i], qdd_fwd[i], mbgen::tol::kKnotJump) << "qdd, knot " << v << " coordinate " << i;
+    }
+  }
+  // the given velocity is kept, and there the acceleration does jump
+  EXPECT_NEAR(p.qd(1.4)[2], 10 * kDeg, mbgen::tol::kBoundary);
+  EXPECT_GT(std::abs(p.segments()[1].qdd(1.4)[2] - p.segments()[2].qdd(1.4)[2]), 1e3 * mbgen::tol::kKnotJump);
+}
+
+// J is quadratic in the knot velocities with zero gradient at the optimum, and
+// d2J/dV_k^2 = 4/h_{k-1} + 4/h_k (lq_planner.hpp), so moving one free velocity
+// by +-delta raises J by exactly delta^2/2 (4/h_{k-1} + 4/h_k).
+TEST(ChinupStudy, FreeKnotVelocitiesMinimiseTheCost) {
+  const mbgen::Model m = subject("C");
+  const mbgen::chinup::Boundary b = with_vias(m);
+  const mbgen::SectionalPlan best = mbgen::chinup::plan(b);
+  const double j = best.cost();
+  constexpr double delta = 0.1;  // rad/s or m/s
+  const std::vector<double>& times = best.times();
+  for (std::size_t v = 0; v < b.via.size(); ++v) {
+    const double rise = delta * delta / 2.0 * (4.0 / (times[v + 1] - times[v]) + 4.0 / (times[v + 2] - times[v + 1]));
+    for (std::size_t i = 0; i < 14; ++i) {
+      if (b.via[v].qd[i]) continue;
+      for (double sign : {-1.0, 1.0}) {
+        mbgen::chinup::Boundary moved = b;
+        for (std::size_t w = 0; w < b.via.size(); ++w)  // every velocity given: the optimum, one moved
+          for (std::size_t k = 0; k < 14; ++k) moved.via[w].qd[k] = best.knot_velocities()[w + 1][static_cast<Eigen::Index>(k)];
+        *moved.via[v].qd[i] += sign * delta;
+        const double jm = mbgen::chinup::plan(moved).cost();
+        EXPECT_GT(jm, j) << "knot " << v << " coordinate " << i << " sign " << sign;
+        EXPECT_NEAR(jm - j, rise, mbgen::tol::kExact * (1 + j)) << "knot " << v << " coordinate " << i;
+      }
+    }
+  }
+}
+
+// The whole study runs on the sectional plan: rest to rest, the net joint work
+// is still the potential-energy change (free velocities only, so the power has
+// no jump for the trapezoid rule to straddle).
+TEST(ChinupStudy, ViaPlanObeysTheWorkEnergyTheorem) {
+  const mbgen::Model m = subject("C");
+  mbgen::chinup::Boundary b = with_vias(m);
+  b.via[1].qd[2].reset();
+  const mbgen::chinup::Result r = mbgen::chinup::run(m, b, 1000);
+  const mbgen::chinup::Energies& e = r.energies;
+  EXPECT_NEAR(2.0 * e.positive - e.absolute, e.delta_u, mbgen::tol::kWorkEnergy * e.absolute);
+  EXPECT_EQ(e.lq_cost, mbgen::chinup::plan(b).cost());
+  EXPECT_NEAR(r.trajectory.q(350, 4), 100 * kDeg, mbgen::tol::kBoundary);  // t = 0.7 s is sample 350
 }
 
 TEST(ChinupCli, BadInputIsRejectedAndNothingWritten) {

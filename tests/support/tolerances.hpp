@@ -95,6 +95,16 @@ inline constexpr double kFiniteDiff = 1e-7;
 /// one 2n x 2n Cholesky solve of the Gramian (condition number ~ 1e2 per unit time).
 inline constexpr double kBoundary = 1e-12;
 
+/// Step of the one-sided differences that look across a sectional plan's knot (s).
+inline constexpr double kKnotStep = 1e-6;
+
+/// The backward and forward differences of q (or qd) at a knot, step kKnotStep,
+/// against each other: with qd (or qdd) continuous they differ by h/2 (|qdd| or
+/// |d3q/dt3|) on each side, at most 1e-6 * 1e2 ~ 1e-4 on the chin-up plans (|d3q/dt3|
+/// below ~1e2 rad/s^3), plus rounding 4 eps |q| / h ~ 1e-8; a velocity that misses the
+/// optimum by 1e-3 rad/s already makes qdd jump by ~1e-2 rad/s^2.
+inline constexpr double kKnotJump = 1e-3;
+
 /// Quadrature of a cubic-squared integrand by 8-point Gauss-Legendre per panel
 /// is exact up to rounding; allows for summation over ~100 panels.
 inline constexpr double kQuadrature = 1e-11;
