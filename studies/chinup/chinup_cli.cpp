@@ -10,6 +10,7 @@
 #include "resources.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,9 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace mbgen::cli {
 
@@ -27,7 +31,9 @@ struct ChinupOptions {
   std::string subject = "C";
   std::vector<std::string> sweep_subjects{"A", "B", "C"};
   std::optional<double> t2;  ///< --t2 when given
+  std::string preset;  ///< empty: the model file's default_preset
   std::vector<std::string> final_overrides;
+  std::vector<std::string> vias;  ///< --via specs, in the order given
   int samples = 1000;
   std::string sweep;
   std::string out = "out";
@@ -47,23 +53,83 @@ std::vector<double> parse_sweep(const std::string& spec) {
   return d;
 }
 
+// the coordinate called `name` and its unit factor to SI (degrees for hinges)
+std::optional<std::pair<Eigen::Index, double>> coordinate(const Model& model, const std::string& name) {
+  const std::vector<std::string> names = model.coordinate_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) return std::nullopt;
+  const auto k = it - names.begin();
+  const bool hinge = model.joints[static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(k)])].type == JointType::kRevolute;
+  return std::pair<Eigen::Index, double>{k, hinge ? M_PI / 180.0 : 1.0};
+}
+
+// NAME=VALUE,NAME=VALUE... into values[k] (SI); `what` names the spec in errors
+void parse_assignments(const std::string& list, const Model& model, const std::string& what,
+                       std::vector<std::optional<double>>& values) {
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    const std::size_t eq = item.find('=');
+    const auto c = coordinate(model, item.substr(0, eq));
+    if (eq == std::string::npos || !c)
+      throw UsageError(fmt::format("{}: '{}': expected NAME=VALUE with NAME a coordinate of {}", what, item, model.name));
+    const auto k = static_cast<std::size_t>(c->first);
+    if (values[k]) throw UsageError(fmt::format("{}: '{}' is given twice", what, item.substr(0, eq)));
+    values[k] = parse_number(item.substr(eq + 1), what + " " + item.substr(0, eq)) * c->second;
+    if (comma == list.size()) return;
+    at = comma + 1;
+  }
+}
+
+// T:NAME=DEG[,NAME=DEG...][:qd=NAME=DEG_PER_S[,...]]
+chinup::Via parse_via(const std::string& spec, const Model& model, const chinup::Boundary& b, double after) {
+  const std::string what = "--via '" + spec + "'";
+  const std::size_t a = spec.find(':');
+  const std::size_t c = a == std::string::npos ? a : spec.find(':', a + 1);
+  if (a == std::string::npos || (c != std::string::npos && spec.compare(c + 1, 3, "qd=") != 0))
+    throw UsageError(what + ": expected T:NAME=VALUE[,NAME=VALUE...][:qd=NAME=VALUE[,...]]");
+  chinup::Via v;
+  v.t = parse_number(spec.substr(0, a), what + " time");
+  if (!(v.t > b.t1 && v.t < b.t2))
+    throw UsageError(fmt::format("{}: time {} s is not strictly inside (t1, t2) = ({}, {})", what, v.t, b.t1, b.t2));
+  if (!(v.t > after))
+    throw UsageError(fmt::format("{}: time {} s is not after the previous via point's {} s (give them in increasing time)",
+                                 what, v.t, after));
+  const auto n = static_cast<std::size_t>(model.dof());
+  v.q.resize(n);
+  v.qd.resize(n);
+  parse_assignments(spec.substr(a + 1, c == std::string::npos ? c : c - a - 1), model, what, v.q);
+  if (c != std::string::npos) parse_assignments(spec.substr(c + 4), model, what + " qd", v.qd);
+  return v;
+}
+
 void apply_overrides(const ChinupOptions& o, const Model& model, chinup::Boundary& b) {
   if (o.t2) {
     if (!std::isfinite(*o.t2) || !(*o.t2 > b.t1))
       throw UsageError(fmt::format("--t2: '{}' must be a finite time after t1 = {}", *o.t2, b.t1));
     b.t2 = *o.t2;
   }
-  const std::vector<std::string> names = model.coordinate_names();
   for (const std::string& f : o.final_overrides) {
     const std::size_t eq = f.find('=');
-    const std::string name = f.substr(0, eq);
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (eq == std::string::npos || it == names.end())
+    const auto c = coordinate(model, f.substr(0, eq));
+    if (eq == std::string::npos || !c)
       throw UsageError(fmt::format("--final '{}': expected NAME=VALUE with NAME a coordinate of {}", f, model.name));
-    const auto k = it - names.begin();
-    const bool hinge = model.joints[static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(k)])].type == JointType::kRevolute;
-    b.q2[k] = parse_number(f.substr(eq + 1), "--final " + name) * (hinge ? M_PI / 180.0 : 1.0);
+    b.q2[c->first] = parse_number(f.substr(eq + 1), "--final " + f.substr(0, eq)) * c->second;
   }
+  if (!o.vias.empty() && !o.sweep.empty())
+    throw UsageError("--via and --sweep: via times are absolute, so a sweep over durations cannot keep them; give one");
+  for (const std::string& spec : o.vias) b.via.push_back(parse_via(spec, model, b, b.via.empty() ? b.t1 : b.via.back().t));
+}
+
+// the preset asked for, checked against the model file's list
+std::string checked_preset(const ChinupOptions& o) {
+  if (o.preset.empty()) return "";
+  const std::vector<std::string> names = chinup::preset_names(o.model);
+  if (std::find(names.begin(), names.end(), o.preset) != names.end()) return o.preset;
+  if (names.empty()) throw UsageError(fmt::format("--preset '{}': {} has no presets", o.preset, o.model));
+  throw UsageError(fmt::format("--preset '{}': unknown; the presets of {} are: {}", o.preset, o.model,
+                               fmt::join(names, ", ")));
 }
 
 int run_chinup(ChinupOptions o) {
@@ -76,7 +142,7 @@ int run_chinup(ChinupOptions o) {
   load.subject = o.subject;
   if (o.model.empty()) o.model = (data_dir() / "models" / "chinup14.yaml").string();
   const Model model = load_model(o.model, load);
-  chinup::Boundary boundary = chinup::read_boundary(o.model, model);
+  chinup::Boundary boundary = chinup::read_boundary(o.model, model, checked_preset(o));
   apply_overrides(o, model, boundary);
   std::vector<Model> sweep_models;
   for (const std::string& s : o.sweep_subjects) {
@@ -132,11 +198,35 @@ void add_chinup_command(CLI::App& app, int& result) {
   cmd->add_option("--subject", o->subject, "subject of the single run")->capture_default_str();
   cmd->add_option_function<double>(
       "--t2", [o](const double& t2) { o->t2 = t2; }, "duration end time t2 in s (default: the model file's)");
-  cmd->add_option("--final", o->final_overrides, "override a final position: NAME=VALUE (deg for hinges, m for slides)");
+  cmd->add_option("--preset", o->preset,
+                  "final state preset of the model file's studies.chinup.presets (default: its default_preset; "
+                  "shipped model: chinup)");
+  cmd->add_option("--final", o->final_overrides,
+                  "override a final position after the preset: NAME=VALUE (deg for hinges, m for slides)");
+  cmd->add_option("--via", o->vias,
+                  "via point of a sectional plan, repeatable, in increasing time: T:NAME=VALUE[,NAME=VALUE...]"
+                  "[:qd=NAME=RATE[,...]] (T in s inside (t1, t2); deg and deg/s for hinges, m and m/s for slides)");
   cmd->add_option("--samples", o->samples, "time intervals per plan")->capture_default_str();
   cmd->add_option("--sweep", o->sweep, "durations FROM:TO:STEP in s for the energy sweep (Fig. 4), e.g. 0.5:2.5:0.05");
   cmd->add_option("--sweep-subjects", o->sweep_subjects, "subjects of the sweep")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->footer(
+      "Presets of the shipped models/chinup14.yaml (both reach the same final posture, the paper's\n"
+      "reconstructed one; they differ in the turn the shoulder and neck make):\n"
+      "  chinup         shoulder = neck = -205 deg, the paper's 155 less a full turn: the trunk's\n"
+      "                 absolute angle (hand + wrist + elbow + shoulder) goes 0 -> 25 deg, a real\n"
+      "                 chin-up (the default)\n"
+      "  paper-literal  shoulder = neck = +155 deg as printed: the trunk's absolute angle goes\n"
+      "                 0 -> 385 deg, a giant swing over the bar\n"
+      "--final NAME=VALUE applies after the preset.\n"
+      "\n"
+      "Via points (--via) make the plan sectional: minimum-energy segments between the knots t1,\n"
+      "the via times and t2, with continuous q and qd. A via point fixes the coordinates it\n"
+      "names; every other coordinate takes, at that time, the value of the single-segment plan\n"
+      "(the one without via points). Knot velocities not given after :qd= are free and chosen to\n"
+      "minimise the cost J (then q, qd and qdd are continuous there). Example:\n"
+      "  mbgen chinup --via 1.0:elbow=120,shoulder=-60 --via 1.5:elbow=160:qd=elbow=30 --out out\n"
+      "--via cannot be combined with --sweep.");
   cmd->callback([o, &result]() { result = report_errors([&] { return run_chinup(*o); }); });
 }
 
