@@ -12,7 +12,9 @@ struct PlotSeries {
   std::string x_column;
   std::string y_column;
   std::string title;
-  std::string dash = "solid";  ///< "solid" or "dashed"
+  std::string dash = "solid";  ///< "solid", "dashed", "dotted" or "dashdot"
+  std::string colour{};        ///< "#rrggbb"; empty: the k-th colour of a palette that reads on white
+  int panel = 0;               ///< index into PlotSpec::panels (0 when there is one panel)
 };
 
 /// \brief A chart: where the data is, where the picture goes, and what it shows.
@@ -23,11 +25,16 @@ struct PlotSpec {
   std::string x_label;
   std::string y_label;
   std::vector<PlotSeries> series;
+  std::string note{};               ///< a caption under the chart (may hold '\n'); empty: none
+  std::vector<std::string> panels{};  ///< titles of stacked panels sharing the x axis; empty: one panel
+  bool log_y = false;                 ///< a logarithmic y axis
 };
 
 enum class PlotOutcome { kWritten, kSkippedNoGnuplot };
 
-/// \brief The gnuplot script that draws `spec` (pngcairo terminal, absolute paths).
+/// \brief The gnuplot script that draws `spec` (pngcairo terminal). The CSV and
+/// the PNG are named relative to the script's folder, and the script starts with
+/// gnuplot_chdir_to_script(), so `gnuplot DIR/x.gp` works from any folder.
 /// Strings are emitted single-quoted, where gnuplot does no substitution.
 /// \throw DataError if the CSV cannot be read or lacks a column;
 ///        std::invalid_argument if a string holds a control character.
@@ -46,6 +53,12 @@ PlotOutcome plot_png(const PlotSpec& spec);
 /// no shell, a missing gnuplot is one line on stderr; `png` is removed if
 /// gnuplot fails). For charts that are not line plots of CSV columns.
 PlotOutcome run_gnuplot(const std::filesystem::path& script, const std::filesystem::path& png);
+
+/// \brief The opening lines of every script mbgen writes: a comment saying how
+/// to run it, and a `cd` into the script's own folder, taken from ARG0 (the
+/// script's path as gnuplot was given it), so that file names in the script are
+/// relative to that folder whatever the working directory.
+std::string gnuplot_chdir_to_script();
 
 /// \brief `s` single-quoted for a gnuplot script (no substitution inside).
 /// \throw std::invalid_argument if `s` holds a control character.
