@@ -88,8 +88,10 @@ int run_chinup(ChinupOptions o) {
 
   const chinup::Result result = chinup::run(model, boundary, o.samples);
   std::filesystem::create_directories(o.out);
+  chinup::remove_previous_run(o.out, o.subject);  // one run per folder: no file of an earlier run stays
   const std::filesystem::path csv = chinup::write_trajectory(o.out, o.subject, model, result.trajectory);
   chinup::plot_run(o.out, o.subject, model, result, csv);
+  chinup::write_joint_table(o.out, o.subject, model, result);
   chinup::write_summary(o.out, model, {o.subject}, {result});
   chinup::print_run(std::cout, o.subject, model, result);
 
@@ -107,18 +109,9 @@ int run_chinup(ChinupOptions o) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << fmt::format("mbgen chinup: sweep of {} plans took {:.3f} s\n", rows.size(), seconds);
     chinup::write_sweep(o.out, o.sweep_subjects, durations, rows);
-    std::cout << fmt::format("\nenergy against duration (Fig. 4), J\n  {:>8}", "T (s)");
-    for (const std::string& s : o.sweep_subjects) std::cout << fmt::format(" {:>9} {:>9}", "E_abs " + s, "E_pos " + s);
-    std::cout << "\n";
-    for (std::size_t i = 0; i < durations.size(); ++i) {
-      std::cout << fmt::format("  {:>8.2f}", durations[i]);
-      for (std::size_t s = 0; s < sweep_models.size(); ++s) {
-        const chinup::Energies& e = rows[s * durations.size() + i].energies;
-        std::cout << fmt::format(" {:>9.1f} {:>9.1f}", e.absolute, e.positive);
-      }
-      std::cout << "\n";
-    }
+    chinup::print_sweep(std::cout, o.sweep_subjects, durations, rows);
   }
+  chinup::write_file_list(o.out, o.subject, !durations.empty());
   std::cerr << fmt::format("mbgen chinup: wrote CSV and PNG files under {}/\n", o.out);
   return kExitOk;
 }
@@ -137,6 +130,7 @@ void add_chinup_command(CLI::App& app, int& result) {
   cmd->add_option("--sweep", o->sweep, "durations FROM:TO:STEP in s for the energy sweep (Fig. 4), e.g. 0.5:2.5:0.05");
   cmd->add_option("--sweep-subjects", o->sweep_subjects, "subjects of the sweep")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->footer("\n" + chinup::definitions());
   cmd->callback([o, &result]() { result = report_errors([&] { return run_chinup(*o); }); });
 }
 

@@ -8,8 +8,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <ostream>
+#include <stdexcept>
 
 namespace mbgen::chinup {
 
@@ -27,62 +31,191 @@ std::vector<double> column(const Eigen::MatrixXd& m, int k) {
   return v;
 }
 
-// the joints the paper plots (Fig. 3): hand, elbow, shoulder, hips, ankles
-const std::vector<std::pair<std::string, std::string>>& figure_joints() {
-  static const std::vector<std::pair<std::string, std::string>> joints{
-      {"hand", "hand"}, {"elbow", "elbow"}, {"shoulder", "shoulder"}, {"hip_l", "hips (left = right)"},
-      {"ankle_l", "ankles (left = right)"}};
-  return joints;
+// a coordinate "does not move" when its range over the plan is below this (rad or m)
+constexpr double kStill = 1e-9;
+// two curves are drawn as one when they differ by less than this (their units)
+constexpr double kSameCurve = 1e-9;
+
+bool moves(const Eigen::MatrixXd& m, int k) { return m.col(k).maxCoeff() - m.col(k).minCoeff() > kStill; }
+
+// coordinates with equal columns of `m` gathered, in coordinate order
+std::vector<std::vector<int>> equal_curves(const Eigen::MatrixXd& m, const std::vector<int>& coords) {
+  std::vector<std::vector<int>> groups;
+  for (const int k : coords) {
+    bool placed = false;
+    for (auto& g : groups) {
+      if ((m.col(g.front()) - m.col(k)).cwiseAbs().maxCoeff() < kSameCurve * (1.0 + m.col(k).cwiseAbs().maxCoeff())) {
+        g.push_back(k);
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) groups.push_back({k});
+  }
+  return groups;
 }
 
-void line_chart(const fs::path& csv, const fs::path& png, const std::string& title, const std::string& y_label,
-                const std::vector<PlotSeries>& series) {
-  PlotSpec spec{csv, png, title, "time (s)", y_label, series};
-  plot_png(spec);
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? sep : "") + parts[i];
+  return s;
 }
 
-// Fig. 2: the body at six phases 0.4 s apart (for 2 s), side by side in x-z.
+std::string names_of(const Model& model, const std::vector<int>& coords, const std::string& sep) {
+  const std::vector<std::string> names = model.coordinate_names();
+  std::vector<std::string> parts;
+  for (const int k : coords) parts.push_back(names[static_cast<std::size_t>(k)]);
+  return join(parts, sep);
+}
+
+// `text` broken into lines of at most `width` characters at spaces
+std::string wrap(const std::string& text, std::size_t width = 125) {
+  std::string out, line;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    std::size_t sp = text.find(' ', from);
+    if (sp == std::string::npos) sp = text.size();
+    const std::string word = text.substr(from, sp - from);
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    from = sp + 1;
+  }
+  return out + line;
+}
+
+// line styles that tell curves apart by colour and, in grey print, by dash
+const char* const kDashes[] = {"solid", "dashed", "dashdot", "dotted"};
+
+// the upper body (hands to shoulders, head) and the bar slides go in the top
+// panel of Fig. 3c/3d, the trunk and legs in the bottom one
+int panel_of(const Model& model, int k) {
+  const std::vector<std::string> names = model.coordinate_names();
+  const auto waist = std::find(names.begin(), names.end(), "waist");
+  return waist != names.end() && k >= static_cast<int>(waist - names.begin()) ? 1 : 0;
+}
+
+// one line per group of equal curves; the panels that end up empty are dropped
+void add_groups(PlotSpec& spec, const Model& model, const Eigen::MatrixXd& m, const std::vector<int>& coords,
+                const std::string& prefix) {
+  const std::vector<std::string> names = model.coordinate_names();
+  std::vector<int> used(std::max<std::size_t>(1, spec.panels.size()), 0);
+  std::size_t style = 0;
+  for (const std::vector<int>& g : equal_curves(m, coords)) {
+    PlotSeries s{"t", prefix + names[static_cast<std::size_t>(g.front())], names_of(model, g, " = ")};
+    s.dash = kDashes[style % std::size(kDashes)];
+    s.colour = "";
+    s.panel = spec.panels.empty() ? 0 : panel_of(model, g.front());
+    ++used[static_cast<std::size_t>(s.panel)];
+    spec.series.push_back(s);
+    ++style;
+  }
+  // colours by position in the whole chart (plot.cpp's palette); empty panels go
+  if (spec.panels.size() > 1 && std::find(used.begin(), used.end(), 0) != used.end()) {
+    std::vector<std::string> kept;
+    std::vector<int> renumber(used.size(), 0);
+    for (std::size_t p = 0; p < used.size(); ++p) {
+      renumber[p] = static_cast<int>(kept.size());
+      if (used[p]) kept.push_back(spec.panels[p]);
+    }
+    for (PlotSeries& s : spec.series) s.panel = renumber[static_cast<std::size_t>(s.panel)];
+    spec.panels = kept.size() > 1 ? kept : std::vector<std::string>{};
+    if (spec.panels.empty())
+      for (PlotSeries& s : spec.series) s.panel = 0;
+  }
+}
+
+std::string fmt_value(const Model& model, const Eigen::MatrixXd& q, int k) {
+  return is_hinge(model, k) ? fmt::format("{:.1f} deg", q(0, k) * 180.0 / M_PI) : fmt::format("{:.3f} m", q(0, k));
+}
+
+// Fig. 2: the body at six phases, side by side in x-z, each with its own bar.
 void plot_sticks(const fs::path& out, const std::string& subject, const Model& model, const Result& result) {
   const Trajectory& tr = result.trajectory;
   const double t1 = tr.t[0], t2 = tr.t[tr.t.size() - 1];
-  std::string data;
   constexpr int kPhases = 6;
-  constexpr double kSpacing = 1.2;  // m between phases
+  constexpr double kGap = 0.35;  // m between the widest points of neighbouring phases
+  const char* const colours[kPhases] = {"#1f4e9e", "#138d90", "#1e8449", "#b7950b", "#d35400", "#c0392b"};
+  struct Segment {
+    Eigen::Vector3d a, b;
+  };
+  std::vector<std::vector<Segment>> phases(kPhases);
+  std::vector<double> times(kPhases);
   for (int ph = 0; ph < kPhases; ++ph) {
     const double t = t1 + (t2 - t1) * ph / (kPhases - 1);
+    times[static_cast<std::size_t>(ph)] = t;
     const auto k = static_cast<Eigen::Index>(std::lround((t - t1) / (t2 - t1) * static_cast<double>(tr.t.size() - 1)));
     const std::vector<Eigen::Isometry3d> pose = body_poses(model, tr.q.row(k).transpose());
-    const double dx = kSpacing * ph;
     // each joint: a segment from the parent's frame to the child's; leaf
     // bodies are drawn to twice their CoM (head top, toes)
     for (const Joint& j : model.joints) {
       const Eigen::Vector3d a = pose[static_cast<std::size_t>(j.parent)].translation();
       const Eigen::Vector3d b = pose[static_cast<std::size_t>(j.child)].translation();
-      data += fmt::format("{} {}\n{} {}\n\n", a.x() + dx, a.z(), b.x() + dx, b.z());
+      if ((a - b).norm() > 0.0) phases[static_cast<std::size_t>(ph)].push_back({a, b});
       bool leaf = true;
       for (const Joint& c : model.joints) leaf = leaf && c.parent != j.child;
       if (leaf) {
         const Eigen::Vector3d tip = pose[static_cast<std::size_t>(j.child)] * (2.0 * model.bodies[static_cast<std::size_t>(j.child)].com);
-        data += fmt::format("{} {}\n{} {}\n\n", b.x() + dx, b.z(), tip.x() + dx, tip.z());
+        phases[static_cast<std::size_t>(ph)].push_back({b, tip});
       }
     }
-    data += fmt::format("\n");
   }
+  // phases placed left to right by their own width; the bar of each at its offset
+  std::vector<double> offset(kPhases), centre(kPhases);
+  double right = 0.0, z_min = 0.0, z_max = 0.0;
+  for (int ph = 0; ph < kPhases; ++ph) {
+    double x_min = 0.0, x_max = 0.0;  // the bar (x = 0) is part of each phase
+    for (const Segment& s : phases[static_cast<std::size_t>(ph)])
+      for (const Eigen::Vector3d* p : {&s.a, &s.b}) {
+        x_min = std::min(x_min, p->x());
+        x_max = std::max(x_max, p->x());
+        z_min = std::min(z_min, p->z());
+        z_max = std::max(z_max, p->z());
+      }
+    offset[static_cast<std::size_t>(ph)] = (ph == 0 ? 0.0 : right + kGap) - x_min;
+    right = offset[static_cast<std::size_t>(ph)] + x_max;
+    centre[static_cast<std::size_t>(ph)] = offset[static_cast<std::size_t>(ph)] + 0.5 * (x_min + x_max);
+  }
+  std::string data;
+  for (int ph = 0; ph < kPhases; ++ph) {
+    data += fmt::format("# phase {}: t = {:.2f} s\n", ph + 1, times[static_cast<std::size_t>(ph)]);
+    for (const Segment& s : phases[static_cast<std::size_t>(ph)])
+      data += fmt::format("{} {}\n{} {}\n\n", s.a.x() + offset[static_cast<std::size_t>(ph)], s.a.z(),
+                          s.b.x() + offset[static_cast<std::size_t>(ph)], s.b.z());
+    data += "\n";
+  }
+  data += "# the bar, seen end-on, at each phase's origin\n";
+  for (int ph = 0; ph < kPhases; ++ph) data += fmt::format("{} 0\n", offset[static_cast<std::size_t>(ph)]);
   const fs::path dat = out / fmt::format("chinup_{}_stick.dat", subject);
   const fs::path png = out / fmt::format("chinup_{}_stick.png", subject);
   fs::path gp = png;
   gp.replace_extension(".gp");
   write_file_atomic(dat, data);
-  std::string labels;
+
+  const double label_z = z_min - 0.15;
+  const double x_lo = -0.6, x_hi = right + 0.6, z_lo = label_z - 0.2, z_hi = z_max + 0.25;
+  const double aspect = (z_hi - z_lo) / (x_hi - x_lo);
+  const int width = 1500, height = std::clamp(static_cast<int>(std::lround(1300 * aspect)) + 170, 300, 1200);
+  std::string script = gnuplot_chdir_to_script();
+  script += fmt::format("set terminal pngcairo size {},{} noenhanced font 'sans,11'\nset output {}\n", width, height,
+                        gnuplot_quote(png.filename().string()));
+  script += "set title " + gnuplot_quote(fmt::format("Fig. 2: chin-up of subject {}, six phases {:.2f} s apart "
+                                                     "(x forward, z up; each phase drawn beside the last, its bar at z = 0)",
+                                                     subject, (t2 - t1) / (kPhases - 1))) + "\n";
+  script += "set size ratio -1\nset xlabel 'x (m), each phase shifted right'\nset ylabel 'z (m)'\nset grid\nunset key\n";
+  script += fmt::format("set xrange [{:.3f}:{:.3f}]\nset yrange [{:.3f}:{:.3f}]\n", x_lo, x_hi, z_lo, z_hi);
   for (int ph = 0; ph < kPhases; ++ph)
-    labels += fmt::format("set label {} {} at {},0.45 center\n", ph + 1,
-                          gnuplot_quote(fmt::format("t = {:.2f} s", t1 + (t2 - t1) * ph / (kPhases - 1))), kSpacing * ph);
-  const std::string script = fmt::format(
-      "set terminal pngcairo size 1400,500 noenhanced\nset output {}\nset title {}\nset size ratio -1\n"
-      "set xlabel 'x (m)'\nset ylabel 'z (m)'\nset grid\nset arrow from -0.3,0 to {},0 nohead lw 3 lc rgb 'gray'\n{}"
-      "plot {} with linespoints lw 3 pt 7 ps 0.6 lc rgb '#1f4e9e' notitle\n",
-      gnuplot_quote(png.string()), gnuplot_quote(fmt::format("Chin-up of subject {}: six phases (bar at z = 0)", subject)),
-      kSpacing * (kPhases - 1) + 0.3, labels, gnuplot_quote(dat.string()));
+    script += fmt::format("set label {} {} at {:.3f},{:.3f} center tc rgb '{}'\n", ph + 1,
+                          gnuplot_quote(fmt::format("({}) t = {:.2f} s", static_cast<char>('a' + ph), times[static_cast<std::size_t>(ph)])),
+                          centre[static_cast<std::size_t>(ph)], label_z, colours[ph]);
+  script += "plot \\\n";
+  for (int ph = 0; ph < kPhases; ++ph)
+    script += fmt::format("  {} index {} using 1:2 with linespoints lw 3 pt 7 ps 0.6 lc rgb '{}', \\\n",
+                          gnuplot_quote(dat.filename().string()), ph, colours[ph]);
+  script += fmt::format("  {} index {} using 1:2 with points pt 7 ps 2.2 lc rgb 'black'\n",
+                        gnuplot_quote(dat.filename().string()), kPhases);
   write_file_atomic(gp, script);
   run_gnuplot(gp, png);
 }
@@ -108,23 +241,81 @@ fs::path write_trajectory(const fs::path& out, const std::string& subject, const
   return csv;
 }
 
+void write_joint_table(const fs::path& out, const std::string& subject, const Model& model, const Result& result) {
+  const Trajectory& tr = result.trajectory;
+  std::vector<double> peak_tau, peak_power;
+  for (int k = 0; k < model.dof(); ++k) {
+    peak_tau.push_back(tr.tau.col(k).cwiseAbs().maxCoeff());
+    peak_power.push_back(tr.power.col(k).cwiseAbs().maxCoeff());
+  }
+  write_csv(out / fmt::format("chinup_{}_joints.csv", subject),
+            {{"joint", model.coordinate_names()}, {"peak_tau", peak_tau}, {"peak_power", peak_power}});
+}
+
 void plot_run(const fs::path& out, const std::string& subject, const Model& model, const Result& result,
               const fs::path& csv) {
-  std::vector<PlotSeries> angles, moments, powers;
-  for (const auto& [joint, title] : figure_joints()) {
-    angles.push_back({"t", "q_" + joint + "_deg", title});
-    moments.push_back({"t", "tau_" + joint, title});
-    powers.push_back({"t", "power_" + joint, title});
-  }
+  const Trajectory& tr = result.trajectory;
   const std::string who = "subject " + subject;
-  line_chart(csv, out / fmt::format("chinup_{}_angles.png", subject), "Fig. 3a: optimal joint angles, " + who,
-             "angle (deg)", angles);
-  line_chart(csv, out / fmt::format("chinup_{}_bar_force.png", subject), "Fig. 3b: force on the hands at the bar, " + who,
-             "force (N)", {{"t", "tau_bar_x", "x axis"}, {"t", "tau_bar_z", "z axis"}});
-  line_chart(csv, out / fmt::format("chinup_{}_moments.png", subject), "Fig. 3c: joint moments, " + who, "moment (N m)",
-             moments);
-  line_chart(csv, out / fmt::format("chinup_{}_powers.png", subject), "Fig. 3d: joint powers, " + who, "power (W)",
-             powers);
+  const std::string same = "A legend entry \"a = b\" is one curve shared by a and b.";
+  std::vector<int> hinges, moving_hinges, still, moving_slides, all;
+  for (int k = 0; k < model.dof(); ++k) {
+    all.push_back(k);
+    if (is_hinge(model, k)) hinges.push_back(k);
+    if (!moves(tr.q, k)) still.push_back(k);
+    else if (is_hinge(model, k)) moving_hinges.push_back(k);
+    else moving_slides.push_back(k);
+  }
+  const auto png = [&](const char* what) { return out / fmt::format("chinup_{}_{}.png", subject, what); };
+
+  // Fig. 3a: the hinges that move; the others named in the note
+  PlotSpec angles{csv, png("angles"), "Fig. 3a: optimal joint angles (each relative to its parent segment), " + who,
+                  "time (s)", "angle (deg)", {}};
+  for (const std::vector<int>& g : equal_curves(tr.q, moving_hinges)) {
+    const std::size_t i = angles.series.size();
+    angles.series.push_back({"t", "q_" + model.coordinate_names()[static_cast<std::size_t>(g.front())] + "_deg",
+                             names_of(model, g, " = "), kDashes[i % std::size(kDashes)]});
+  }
+  {
+    std::vector<std::string> fixed;
+    for (const int k : still) fixed.push_back(fmt::format("{} = {}", model.coordinate_names()[static_cast<std::size_t>(k)], fmt_value(model, tr.q, k)));
+    std::string note = same;
+    if (!fixed.empty()) note += " Constant over the plan, not drawn: " + join(fixed, ", ") + ".";
+    if (!moving_slides.empty())
+      note += " The bar slides " + names_of(model, moving_slides, ", ") + " move (m): columns q_* of " + csv.filename().string() + ".";
+    angles.note = wrap(note);
+  }
+  if (!angles.series.empty()) plot_png(angles);
+
+  // Fig. 3b: the bar's force on the hands = the generalized forces of the slides
+  PlotSpec force{csv, png("bar_force"), "Fig. 3b: force of the bar on the hands, " + who, "time (s)", "force (N)",
+                 {{"t", "tau_bar_x", "F_x (horizontal, + forward)", "solid"}, {"t", "tau_bar_z", "F_z (vertical, + up)", "dashed"}}};
+  force.note = wrap(fmt::format(
+      "F_x, F_z: the force the bar exerts on the hands (tau_bar_x, tau_bar_z, the generalized forces of the bar_x and "
+      "bar_z slides), positive along world +x (forward, the way the feet point) and +z (up). Hanging still, F_z = m g = {:.1f} N.",
+      model.total_mass() * model.gravity.norm()));
+  plot_png(force);
+
+  // Fig. 3c: every hinge's moment; Fig. 3d: every coordinate's power
+  const std::vector<std::string> panels{"hands, arms, head and shoulders", "waist and legs"};
+  PlotSpec moments{csv, png("moments"), "Fig. 3c: joint moments tau_i (about +y, on the distal segment), " + who,
+                   "time (s)", "moment (N m)", {}, "", panels};
+  add_groups(moments, model, tr.tau, hinges, "tau_");
+  moments.note = wrap(same + " The bar slides bar_x, bar_z carry forces (N), not moments: Fig. 3b (" +
+                      png("bar_force").filename().string() + ").");
+  plot_png(moments);
+
+  std::vector<int> powered, unpowered;
+  for (const int k : all) (moves(tr.q, k) ? powered : unpowered).push_back(k);
+  PlotSpec powers{csv, png("powers"), "Fig. 3d: joint powers P_i = tau_i qd_i, " + who, "time (s)", "power (W)", {}, "",
+                  panels};
+  std::string power_note = same + " P > 0: the joint's actuator does work on the body.";
+  if (!unpowered.empty())
+    power_note += " P = 0 throughout (the coordinate does not move), not drawn: " + names_of(model, unpowered, ", ") + ".";
+  powers.note = wrap(power_note);
+  if (!powered.empty()) {
+    add_groups(powers, model, tr.power, powered, "power_");
+    plot_png(powers);
+  }
   plot_sticks(out, subject, model, result);
 }
 
@@ -132,24 +323,34 @@ void write_sweep(const fs::path& out, const std::vector<std::string>& subjects, 
                  const std::vector<SweepRow>& rows) {
   std::vector<CsvColumn> cols{{"duration", durations}};
   std::vector<PlotSeries> series;
-  for (const std::string& s : subjects) {
-    std::vector<double> e_abs, e_pos, cost;
+  const char* const colours[] = {"#1f4e9e", "#c0392b", "#1e8449", "#7d3c98", "#d35400", "#000000"};
+  for (std::size_t i = 0; i < subjects.size(); ++i) {
+    const std::string& s = subjects[i];
+    std::vector<double> e_abs, e_pos, cost, du;
     for (const SweepRow& r : rows) {
       if (r.subject != s) continue;
       e_abs.push_back(r.energies.absolute);
       e_pos.push_back(r.energies.positive);
       cost.push_back(r.energies.lq_cost);
+      du.push_back(r.energies.delta_u);
     }
     cols.push_back({"E_abs_" + s, e_abs});
     cols.push_back({"E_pos_" + s, e_pos});
     cols.push_back({"J_" + s, cost});
-    series.push_back({"duration", "E_abs_" + s, "E_abs, subject " + s});
-    series.push_back({"duration", "E_pos_" + s, "E_pos, subject " + s, "dashed"});
+    cols.push_back({"delta_U_" + s, du});
+    const std::string colour = colours[i % std::size(colours)];
+    series.push_back({"duration", "E_abs_" + s, "subject " + s + ": E_abs", "solid", colour});
+    series.push_back({"duration", "E_pos_" + s, "subject " + s + ": E_pos", "dashed", colour});
+    series.push_back({"duration", "delta_U_" + s, "subject " + s + ": delta_U", "dotted", colour});
   }
   const fs::path csv = out / "chinup_sweep.csv";
   write_csv(csv, cols);
-  PlotSpec spec{csv, out / "chinup_sweep.png", "Fig. 4: energy of one chin-up against its duration", "duration (s)",
-                "energy (J)", series};
+  PlotSpec spec{csv, out / "chinup_sweep.png", "Fig. 4: energy of one chin-up against its duration", "duration t2 - t1 (s)",
+                "energy (J, log scale)", series};
+  spec.note = wrap("One colour per subject, one line style per measure. E_abs = int sum_i |P_i| dt (solid), "
+                   "E_pos = int sum_i max(P_i, 0) dt (dashed), delta_U = U(t2) - U(t1) (dotted), the least work that "
+                   "lifts the body: E_pos >= delta_U. P_i = tau_i qd_i.");
+  spec.log_y = true;
   plot_png(spec);
 }
 
@@ -185,18 +386,103 @@ void write_summary(const fs::path& out, const Model& model, const std::vector<st
 
 void print_run(std::ostream& os, const std::string& subject, const Model& model, const Result& r) {
   const Trajectory& tr = r.trajectory;
-  os << fmt::format("chin-up, subject {} ({:.1f} kg), {:.2f} s, {} samples\n", subject, model.total_mass(),
-                    tr.t[tr.t.size() - 1] - tr.t[0], tr.t.size());
-  os << fmt::format("  {:<10} {:>16} {:>14}\n", "joint", "peak |tau|", "peak |P| (W)");
+  const double duration = tr.t[tr.t.size() - 1] - tr.t[0];
+  os << fmt::format("chin-up, subject {} ({:.1f} kg), {:.2f} s, {} samples\n", subject, model.total_mass(), duration,
+                    tr.t.size());
+  // columns as in chinup_<subject>_joints.csv, units below the names
+  os << fmt::format("  {:<10} {:>12} {:>12}\n", "joint", "peak_tau", "peak_power");
+  os << fmt::format("  {:<10} {:>12} {:>12}\n", "", "(N m; N)", "(W)");
   const std::vector<std::string> names = model.coordinate_names();
   for (int k = 0; k < model.dof(); ++k) {
     const std::string unit = is_hinge(model, k) ? "N m" : "N";
-    os << fmt::format("  {:<10} {:>12.2f} {:<3} {:>14.2f}\n", names[static_cast<std::size_t>(k)],
+    os << fmt::format("  {:<10} {:>8.2f} {:<3} {:>12.2f}\n", names[static_cast<std::size_t>(k)],
                       tr.tau.col(k).cwiseAbs().maxCoeff(), unit, tr.power.col(k).cwiseAbs().maxCoeff());
   }
+  // columns as in chinup_summary.csv
   const Energies& e = r.energies;
-  os << fmt::format("  E_abs = {:.2f} J, E_pos = {:.2f} J, LQ cost J = {:.3f}, delta U = {:.2f} J (E_pos >= delta U: {})\n",
-                    e.absolute, e.positive, e.lq_cost, e.delta_u, e.positive >= e.delta_u ? "yes" : "NO");
+  os << fmt::format("\n  {:>10} {:>10} {:>10} {:>12} {:>10}\n", "duration", "E_abs", "E_pos", "J", "delta_U");
+  os << fmt::format("  {:>10} {:>10} {:>10} {:>12} {:>10}\n", "(s)", "(J)", "(J)", "(rad2/s3)", "(J)");
+  os << fmt::format("  {:>10.2f} {:>10.2f} {:>10.2f} {:>12.3f} {:>10.2f}\n", duration, e.absolute, e.positive,
+                    e.lq_cost, e.delta_u);
+  os << fmt::format("  E_pos >= delta_U: {}\n", e.positive >= e.delta_u ? "yes" : "NO");
+  os << "\n" << definitions();
+}
+
+void print_sweep(std::ostream& os, const std::vector<std::string>& subjects, const std::vector<double>& durations,
+                 const std::vector<SweepRow>& rows) {
+  // columns as in chinup_sweep.csv, units below the names
+  os << "\nenergy against duration (Fig. 4)\n";
+  std::string names = fmt::format("  {:>8}", "duration"), units = fmt::format("  {:>8}", "(s)");
+  for (const std::string& s : subjects) {
+    names += fmt::format(" {:>9} {:>9}", "E_abs_" + s, "E_pos_" + s);
+    units += fmt::format(" {:>9} {:>9}", "(J)", "(J)");
+  }
+  os << names << "\n" << units << "\n";
+  for (std::size_t i = 0; i < durations.size(); ++i) {
+    os << fmt::format("  {:>8.2f}", durations[i]);
+    for (std::size_t s = 0; s < subjects.size(); ++s) {
+      const Energies& e = rows[s * durations.size() + i].energies;
+      os << fmt::format(" {:>9.1f} {:>9.1f}", e.absolute, e.positive);
+    }
+    os << "\n";
+  }
+}
+
+std::string definitions() {
+  return "Quantities (SI units):\n"
+         "  tau_i       generalized force of coordinate i: moment (N m) for a hinge, force (N) for the bar slides\n"
+         "              bar_x, bar_z (the bar's force on the hands, + forward, + up)\n"
+         "  P_i         joint power tau_i qd_i (W)\n"
+         "  peak_tau    max over t of |tau_i| (N m; N); peak_power: max over t of |P_i| (W)\n"
+         "  E_abs       int sum_i |P_i| dt (J)\n"
+         "  E_pos       int sum_i max(P_i, 0) dt (J)\n"
+         "  J           LQ cost 1/2 int qdd^T R qdd dt with R = I (rad2/s3, mixed with m2/s3 for the bar slides);\n"
+         "              the same for every subject: the LQ optimum depends only on the boundary states and R,\n"
+         "              not on the body's inertia\n"
+         "  delta_U     change of potential energy U(t2) - U(t1) (J); E_pos >= delta_U\n";
+}
+
+namespace {
+
+const char* const kFileList = "chinup_files.txt";
+
+// a name an earlier run may have written: plain, in OUT, with the study's prefix
+bool is_study_name(const std::string& name) {
+  return name.rfind("chinup_", 0) == 0 && name.find('/') == std::string::npos && name != "." && name != "..";
+}
+
+}  // namespace
+
+std::vector<std::string> owned_files(const std::string& subject, bool sweep) {
+  std::vector<std::string> names{fmt::format("chinup_{}.csv", subject), fmt::format("chinup_{}_joints.csv", subject),
+                                 fmt::format("chinup_{}_stick.dat", subject), "chinup_summary.csv", kFileList};
+  for (const char* fig : {"angles", "bar_force", "moments", "powers", "stick"})
+    for (const char* ext : {"png", "gp"}) names.push_back(fmt::format("chinup_{}_{}.{}", subject, fig, ext));
+  if (sweep)
+    for (const char* f : {"chinup_sweep.csv", "chinup_sweep.png", "chinup_sweep.gp"}) names.push_back(f);
+  return names;
+}
+
+void remove_previous_run(const fs::path& out, const std::string& subject) {
+  std::vector<std::string> names = owned_files(subject, true);
+  std::ifstream list(out / kFileList);
+  for (std::string line; std::getline(list, line);)
+    if (is_study_name(line)) names.push_back(line);
+  list.close();
+  for (const std::string& n : names) {
+    std::error_code ec;
+    const fs::path p = out / n;
+    if (fs::is_directory(fs::symlink_status(p, ec))) continue;
+    fs::remove(p, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot remove {}: {}", p.string(), ec.message()));
+  }
+}
+
+void write_file_list(const fs::path& out, const std::string& subject, bool sweep) {
+  std::string text;
+  for (const std::string& n : owned_files(subject, sweep))
+    if (n == kFileList || fs::exists(out / n)) text += n + "\n";
+  write_file_atomic(out / kFileList, text);
 }
 
 }  // namespace mbgen::chinup

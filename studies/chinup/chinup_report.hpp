@@ -17,6 +17,11 @@ namespace mbgen::chinup {
 std::filesystem::path write_trajectory(const std::filesystem::path& out, const std::string& subject, const Model& model,
                                        const Trajectory& trajectory);
 
+/// OUT/chinup_<subject>_joints.csv: the per-joint table of print_run, same
+/// column names (joint, peak_tau, peak_power).
+void write_joint_table(const std::filesystem::path& out, const std::string& subject, const Model& model,
+                       const Result& result);
+
 /// Fig. 2 (stick figures at six phases), Fig. 3a (angles), 3b (bar force),
 /// 3c (joint moments), 3d (joint powers) for one run, from its CSV.
 void plot_run(const std::filesystem::path& out, const std::string& subject, const Model& model, const Result& result,
@@ -38,7 +43,29 @@ void write_sweep(const std::filesystem::path& out, const std::vector<std::string
 void write_summary(const std::filesystem::path& out, const Model& model, const std::vector<std::string>& subjects,
                    const std::vector<Result>& results);
 
-/// The per-joint table (peak moment and power, energies, Delta U) on `os`.
+/// The per-joint table (peak moment and power) and the energies (E_abs, E_pos,
+/// J, delta_U) on `os`, column names as in the CSVs, units on the line below.
 void print_run(std::ostream& os, const std::string& subject, const Model& model, const Result& result);
+
+/// The energies of a sweep on `os`, column names as in chinup_sweep.csv.
+void print_sweep(std::ostream& os, const std::vector<std::string>& subjects, const std::vector<double>& durations,
+                 const std::vector<SweepRow>& rows);
+
+/// What the quantities in the tables, CSVs and figures are, with units (for
+/// `mbgen chinup --help` and under the table).
+std::string definitions();
+
+/// The names of the files a run writes into OUT for `subject` (with the
+/// sweep's when `sweep`), the list file chinup_files.txt included.
+std::vector<std::string> owned_files(const std::string& subject, bool sweep);
+
+/// Removes from `out` the files an earlier run wrote there: those named in
+/// OUT/chinup_files.txt (plain chinup_* names only) and owned_files(subject,
+/// true). Nothing else in `out` is touched.
+void remove_previous_run(const std::filesystem::path& out, const std::string& subject);
+
+/// OUT/chinup_files.txt: the names of owned_files(subject, sweep) that exist,
+/// one a line, for remove_previous_run of the next run.
+void write_file_list(const std::filesystem::path& out, const std::string& subject, bool sweep);
 
 }  // namespace mbgen::chinup
