@@ -106,13 +106,12 @@ void add_groups(PlotSpec& spec, const Model& model, const Eigen::MatrixXd& m, co
   for (const std::vector<int>& g : equal_curves(m, coords)) {
     PlotSeries s{"t", prefix + names[static_cast<std::size_t>(g.front())], names_of(model, g, " = ")};
     s.dash = kDashes[style % std::size(kDashes)];
-    s.colour = "";
     s.panel = spec.panels.empty() ? 0 : panel_of(model, g.front());
     ++used[static_cast<std::size_t>(s.panel)];
     spec.series.push_back(s);
     ++style;
   }
-  // colours by position in the whole chart (plot.cpp's palette); empty panels go
+  // colours come from plot.cpp's palette by position in the chart; empty panels go
   if (spec.panels.size() > 1 && std::find(used.begin(), used.end(), 0) != used.end()) {
     std::vector<std::string> kept;
     std::vector<int> renumber(used.size(), 0);
