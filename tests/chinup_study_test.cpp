@@ -4,6 +4,7 @@
 // without writing anything.
 #include "chinup_study.hpp"
 #include "cli_runner.hpp"
+#include "csv.hpp"
 #include "model_io.hpp"
 #include "tolerances.hpp"
 
@@ -11,9 +12,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -127,6 +134,188 @@ TEST(ChinupCli, WritesTheStudyFiles) {
   const std::string header = mbgen::test::slurp(out / "chinup_C.csv").substr(0, 2000);
   for (const char* col : {"t,", "q_hand", "qd_elbow", "qdd_shoulder", "tau_bar_z", "power_elbow"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
+}
+
+}  // namespace
+
+namespace {
+namespace chinup_files {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> w;
+  std::istringstream in(line);
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+// the first stdout line whose words start with `first`
+std::vector<std::string> header_line(const std::string& out, const std::string& first, const std::string& second) {
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> w = words(line);
+    if (w.size() >= 2 && w[0] == first && w[1] == second) return w;
+  }
+  return {};
+}
+
+std::vector<std::string> csv_header(const fs::path& csv) {
+  const std::string text = mbgen::test::slurp(csv);
+  std::vector<std::string> cols;
+  std::istringstream in(text.substr(0, text.find('\n')));
+  for (std::string c; std::getline(in, c, ',');) cols.push_back(c);
+  return cols;
+}
+
+// `name` in `text` as a whole identifier (not part of "hands" or "hip_left")
+bool names(const std::string& text, const std::string& name) {
+  const auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+    const bool before = at == 0 || !ident(text[at - 1]);
+    const bool after = at + name.size() == text.size() || !ident(text[at + name.size()]);
+    if (before && after) return true;
+  }
+  return false;
+}
+
+// the joint names of the per-joint table: the rows between its two header lines and the blank line
+std::vector<std::string> table_joints(const std::string& out) {
+  std::istringstream in(out);
+  std::vector<std::string> joints;
+  bool inside = false;
+  int skip = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> w = words(line);
+    if (!inside && w.size() >= 1 && w[0] == "joint") {
+      inside = true;
+      skip = 1;  // the units line
+      continue;
+    }
+    if (!inside) continue;
+    if (skip-- > 0) continue;
+    if (w.empty()) break;
+    joints.push_back(w[0]);
+  }
+  return joints;
+}
+
+bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+}  // namespace chinup_files
+
+// A run owns the study's files in --out: a second run (other subject, no
+// sweep) leaves none of the first run's behind, and no file it does not own.
+TEST(ChinupCli, OneRunPerOutputFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir = mbgen::test::scratch("chinup_cli_one_run");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  for (const char* mine : {"chinup_notes.csv", "notes.txt", "chinup_A_extra.png"}) std::ofstream(out / mine) << "mine\n";
+  auto r = mbgen::test::run_mbgen(dir, "chinup --subject A --samples 50 --sweep 1:2:0.5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"chinup_A.csv", "chinup_A_moments.png", "chinup_sweep.csv", "chinup_sweep.png", "chinup_files.txt"})
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+
+  r = mbgen::test::run_mbgen(dir, "chinup --subject C --samples 50 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "chinup_C.csv"));
+  for (const char* stale : {"chinup_A.csv", "chinup_A_joints.csv", "chinup_A_moments.png", "chinup_A_moments.gp",
+                            "chinup_A_stick.dat", "chinup_sweep.csv", "chinup_sweep.png", "chinup_sweep.gp"})
+    EXPECT_FALSE(fs::exists(out / stale)) << stale << " of the first run is still there";
+  for (const char* mine : {"chinup_notes.csv", "notes.txt", "chinup_A_extra.png"})
+    EXPECT_TRUE(fs::exists(out / mine)) << mine << " is not the study's and must stay";
+
+  // every other file in the folder is listed in chinup_files.txt, and every listed one exists
+  const std::string list = mbgen::test::slurp(out / "chinup_files.txt");
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string n = e.path().filename().string();
+    if (n == "chinup_notes.csv" || n == "notes.txt" || n == "chinup_A_extra.png") continue;
+    EXPECT_NE(list.find(n + "\n"), std::string::npos) << n << " is not in chinup_files.txt";
+  }
+  std::istringstream in(list);
+  for (std::string n; std::getline(in, n);) EXPECT_TRUE(fs::exists(out / n)) << n;
+}
+
+// The stdout tables name their columns as the CSVs do.
+TEST(ChinupCli, TableColumnsAreTheCsvColumns) {
+  namespace fs = std::filesystem;
+  using namespace chinup_files;
+  const fs::path dir = mbgen::test::scratch("chinup_cli_columns");
+  const fs::path out = dir / "out";
+  const auto r = mbgen::test::run_mbgen(dir, "chinup --samples 50 --sweep 1:2:0.5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  const std::vector<std::string> joints_header = header_line(r.out, "joint", "peak_tau");
+  ASSERT_FALSE(joints_header.empty()) << r.out;
+  EXPECT_EQ(joints_header, csv_header(out / "chinup_C_joints.csv"));
+  const mbgen::CsvTable joints = mbgen::CsvTable::read(out / "chinup_C_joints.csv");
+  EXPECT_EQ(table_joints(r.out), joints.text("joint"));
+  EXPECT_EQ(table_joints(r.out).size(), 14u);
+
+  const std::vector<std::string> summary = csv_header(out / "chinup_summary.csv");
+  const std::vector<std::string> energies = header_line(r.out, "duration", "E_abs");
+  ASSERT_FALSE(energies.empty()) << r.out;
+  for (const std::string& c : energies) EXPECT_NE(std::find(summary.begin(), summary.end(), c), summary.end()) << c;
+
+  const std::vector<std::string> sweep = csv_header(out / "chinup_sweep.csv");
+  const std::vector<std::string> sweep_table = header_line(r.out, "duration", "E_abs_A");
+  ASSERT_FALSE(sweep_table.empty()) << r.out;
+  for (const std::string& c : sweep_table) EXPECT_NE(std::find(sweep.begin(), sweep.end(), c), sweep.end()) << c;
+
+  // the definitions are in the output and in --help
+  const auto help = mbgen::test::run_mbgen(dir, "chinup --help");
+  for (const char* q : {"P_i", "E_abs", "E_pos", "delta_U", "rad2/s3", "same for every subject"}) {
+    EXPECT_NE(r.out.find(q), std::string::npos) << q;
+    EXPECT_NE(help.out.find(q), std::string::npos) << q << "\n" << help.out;
+  }
+}
+
+// Fig. 3c and 3d name every joint of the stdout table.
+TEST(ChinupCli, MomentAndPowerPlotsNameEveryJointOfTheTable) {
+  namespace fs = std::filesystem;
+  using namespace chinup_files;
+  const fs::path dir = mbgen::test::scratch("chinup_cli_plot_joints");
+  const fs::path out = dir / "out";
+  const auto r = mbgen::test::run_mbgen(dir, "chinup --samples 50 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<std::string> joints = table_joints(r.out);
+  ASSERT_EQ(joints.size(), 14u) << r.out;
+  for (const char* gp : {"chinup_C_moments.gp", "chinup_C_powers.gp"}) {
+    const std::string script = mbgen::test::slurp(out / gp);
+    ASSERT_FALSE(script.empty()) << gp;
+    for (const std::string& j : joints) EXPECT_TRUE(names(script, j)) << j << " is not in " << gp;
+  }
+}
+
+// The .gp files name their data and picture relative to their own folder:
+// gnuplot started elsewhere, with a relative or an absolute script path,
+// writes the PNG beside the script.
+TEST(ChinupCli, PlotScriptsRunFromAnotherFolder) {
+  namespace fs = std::filesystem;
+  using namespace chinup_files;
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not on PATH: the scripts cannot be run";
+  const fs::path dir = mbgen::test::scratch("chinup_cli_gp_elsewhere");
+  const fs::path out = dir / "out", elsewhere = dir / "elsewhere";
+  fs::create_directories(elsewhere);
+  const auto r = mbgen::test::run_mbgen(dir, "chinup --samples 50 --sweep 1:2:0.5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<fs::path> scripts;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.path().extension() == ".gp") scripts.push_back(e.path());
+  ASSERT_EQ(scripts.size(), 6u);
+  for (const fs::path& gp : scripts) {
+    fs::path png = gp;
+    png.replace_extension(".png");
+    EXPECT_EQ(mbgen::test::slurp(gp).find(out.string()), std::string::npos) << gp << " holds an absolute path";
+    for (const std::string& how : {"../out/" + gp.filename().string(), gp.string()}) {
+      fs::remove(png);
+      const std::string cmd = "cd '" + elsewhere.string() + "' && gnuplot '" + how + "' >/dev/null 2>&1";
+      EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+      EXPECT_GT(fs::exists(png) ? fs::file_size(png) : 0u, 0u) << how;
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(elsewhere)) << "gnuplot wrote into its working folder";
 }
 
 }  // namespace
