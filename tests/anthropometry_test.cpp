@@ -1,10 +1,10 @@
 // The embedded de Leva table against data/anthropometry/deleva1996.csv, and
 // the chin-up model's scaling checked against the table by independent sums.
-#include "paths.hpp"
 #include "anthropometry.hpp"
 #include "model_io.hpp"
-#include "tolerances.hpp"
+#include "paths.hpp"
 #include "segment_scaling.hpp"
+#include "tolerances.hpp"
 
 #include <mbgen/rnea.hpp>
 

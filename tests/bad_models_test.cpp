@@ -1,8 +1,8 @@
 // Every validation failure of both loaders: the message names the file, the
 // line (marked in each fixture with "# <- error" or "<!-- error -->") and the
 // element.
-#include "paths.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 
 #include <gtest/gtest.h>
 

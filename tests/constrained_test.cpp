@@ -2,8 +2,8 @@
 // differences (numeric runtime and symbolic Program alike), symbolic against
 // numeric, the orthogonal-complement and augmented methods against each other
 // and against the equations they solve, and clear failures for a rank-deficient B.
-#include "evaluator.hpp"
 #include "constraints.hpp"
+#include "evaluator.hpp"
 #include "kinematics.hpp"
 #include "newton_euler.hpp"
 #include "program.hpp"

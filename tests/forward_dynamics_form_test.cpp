@@ -1,9 +1,9 @@
 // The generator's choice between the unrolled and the loop forward dynamics
 // (forward_dynamics_form), the tree order it factorises in, and the headers it
 // wrote: every shipped model unrolled, the big test models as loops.
-#include "paths.hpp"
 #include "forward_dynamics.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_models.hpp"
 
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // loaders' seed corpus (tests/fuzz/corpus/) through the code the harnesses
 // drive: every input must end in a Model or a ModelError, and a model small
 // enough for fuzz_generate must emit its headers.
-#include "paths.hpp"
 #include "generate.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 
 #include <gtest/gtest.h>
 

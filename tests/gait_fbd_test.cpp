@@ -1,7 +1,7 @@
 // Route 1 (free-body diagrams): hand-solved statics, exact balance on a synthetic
 // analytic motion, power balance, and acceptance against Winter's Table A.5.
-#include "paths.hpp"
 #include "gait_fbd.hpp"
+#include "paths.hpp"
 #include "tolerances.hpp"
 #include "winter_data.hpp"
 

@@ -1,9 +1,9 @@
 // Route 2 (generated winter_leg dynamics): exact agreement with route 1 on a motion
 // built from the model itself, hand-solvable statics, the moment transfer, the
 // CoM-matched coordinates, and acceptance against Winter's Table A.5.
-#include "paths.hpp"
 #include "gait_fbd.hpp"
 #include "gait_generated.hpp"
+#include "paths.hpp"
 #include "tolerances.hpp"
 #include "winter_data.hpp"
 

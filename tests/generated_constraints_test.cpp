@@ -7,9 +7,9 @@
 // are also the central differences of the emitted Phi, B qd and Phi_t; and the
 // constrained solvers fed by the emitted functions give the qdd and lambda of
 // the numeric route.
-#include "paths.hpp"
 #include "constraint_io.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_models.hpp"
 #include "tolerances.hpp"
 

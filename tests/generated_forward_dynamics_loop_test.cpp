@@ -2,9 +2,9 @@
 // which models above kMaxUnrolledUpdates get, against the runtime's numeric forward
 // dynamics (RNEA + CRBA + Eigen LLT) at seeded random states, and its all-NaN answer
 // when a pivot is not positive.
-#include "paths.hpp"
 #include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

@@ -1,9 +1,9 @@
 // The emitted forward_dynamics (M and V + G in one body, then an unrolled
 // L^T D L solve) and bias of every shipped model against the runtime's numeric
 // forward dynamics (RNEA + CRBA + Eigen LLT) at seeded random states.
-#include "paths.hpp"
 #include "forward_dynamics_check.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

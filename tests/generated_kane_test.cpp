@@ -2,10 +2,10 @@
 // emitted Newton-Euler/CRBA functions of the same header (a = M,
 // (b + c) qd = V, f = -G) and against the in-process Kane derivation run
 // through CompiledProgram.
-#include "paths.hpp"
 #include "evaluator.hpp"
 #include "kane.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

@@ -3,10 +3,10 @@
 // positions and velocities along smooth motions; the Jacobians reproduce the
 // velocities and, weighted by mass and gravity, the emitted gravity vector;
 // the values equal the in-process derivation run through CompiledProgram.
-#include "paths.hpp"
 #include "evaluator.hpp"
 #include "kinematics.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

@@ -2,8 +2,8 @@
 // (Parameters<Eigen::AutoDiffScalar>) and double states: the value is the double
 // call's, and the derivative with respect to a body's mass matches a central
 // finite difference of the double call.
-#include "paths.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

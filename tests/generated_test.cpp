@@ -2,10 +2,10 @@
 // reference derived in-process from the same model files; plus the identities
 // that tie the emitted functions together, other scalar types, and the
 // symbolic-parameter header serving several subjects.
-#include "paths.hpp"
 #include "evaluator.hpp"
 #include "lagrange.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 

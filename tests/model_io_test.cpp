@@ -1,7 +1,8 @@
 // Loading the shipped models and the URDF/YAML conventions, by cross-checks:
 // URDF vs an equivalent YAML file, hand-derived values, the documented example.
-#include "paths.hpp"
 #include "model_io.hpp"
+#include "model_text.hpp"
+#include "paths.hpp"
 #include "tolerances.hpp"
 
 #include <mbgen/rnea.hpp>
@@ -169,3 +170,14 @@ TEST(ValidateModel, RejectsHandBuiltInconsistencies) {
 }
 
 }  // namespace
+
+// Model files spell numbers as XML Schema and YAML do: blanks around an
+// attribute and an explicit '+' are allowed, nothing else beyond the one parser.
+TEST(ModelText, NumbersOfModelFiles) {
+  EXPECT_EQ(mbgen::parse_real("0.25"), 0.25);
+  EXPECT_EQ(mbgen::parse_real("  -1.5e2 \n"), -150.0);
+  EXPECT_EQ(mbgen::parse_real("+0.5"), 0.5);
+  EXPECT_EQ(mbgen::parse_real(".5"), 0.5);
+  for (const char* bad : {"", " ", "+", "++1", "+-1", "1,5", "0x10", "inf", "nan", "1e999", "2e9", "1 2", "one"})
+    EXPECT_FALSE(mbgen::parse_real(bad).has_value()) << "'" << bad << "'";
+}

@@ -1,8 +1,8 @@
 // Malformed input the fixtures do not cover: missing and oversized files,
 // too many bodies, deep nesting, random bytes, truncated and mutated files.
 // Every outcome must be a Model or a ModelError: never a crash, hang or other exception.
-#include "paths.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 
 #include <gtest/gtest.h>
 

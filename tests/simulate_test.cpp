@@ -2,9 +2,9 @@
 // constrained chain keeps |Phi| small, satisfies the equations of motion at
 // every sample, the constraint forces do the prescribed-motion work, and the
 // two constrained methods agree along the run.
-#include "paths.hpp"
 #include "constraint_io.hpp"
 #include "model_io.hpp"
+#include "paths.hpp"
 #include "test_models.hpp"
 #include "tolerances.hpp"
 

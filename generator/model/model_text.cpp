@@ -39,7 +39,9 @@ std::optional<double> parse_real(std::string_view text) {
   constexpr std::string_view kSpace = " \t\r\n";
   const std::size_t first = text.find_first_not_of(kSpace);
   if (first == std::string_view::npos) return std::nullopt;
-  const std::string_view word = text.substr(first, text.find_last_not_of(kSpace) + 1 - first);
+  std::string_view word = text.substr(first, text.find_last_not_of(kSpace) + 1 - first);
+  // XML Schema's and YAML's floats may carry an explicit '+'
+  if (word.size() > 1 && word[0] == '+' && word[1] != '-' && word[1] != '+') word.remove_prefix(1);
   const std::optional<double> v = to_number(word);
   if (!v || std::abs(*v) > kMaxAbsValue) return std::nullopt;
   return v;

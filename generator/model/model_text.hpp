@@ -21,8 +21,10 @@ void check_model_text(const std::string& text, const std::string& path);
 /// File name without directory and extension ("models/arm2.yaml" -> "arm2").
 std::string file_stem(const std::string& path);
 
-/// A real number written in full (surrounding blanks allowed), finite and at
-/// most kMaxAbsValue in magnitude; nullopt otherwise.
+/// A real number of a model file: to_number (support/number.hpp) of the text
+/// without its surrounding blanks and an explicit leading '+' (both allowed in
+/// XML attributes and YAML scalars), finite and at most kMaxAbsValue in
+/// magnitude; nullopt otherwise.
 std::optional<double> parse_real(std::string_view text);
 
 }  // namespace mbgen
