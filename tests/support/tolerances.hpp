@@ -37,6 +37,17 @@ inline constexpr double kFiniteDiffStep = 1e-5;
 /// leaves a margin of 50, while a missing term (a Coriolis part) is O(1).
 inline constexpr double kFirstDerivativeFd = 1e-6;
 
+/// Step of the central differences that check a Jacobian of inverse dynamics
+/// (differentiate_test), scaled by 1 + |x_k| per entry: near cbrt(eps) ~ 6e-6, where
+/// truncation h^2/6 |d3tau/dq3| and round-off eps |tau| / h balance.
+inline constexpr double kJacobianFdStep = 1e-5;
+
+/// Those differences against the symbolic Jacobian, relative to 1 + |difference|:
+/// truncation h^2/6 |d3tau/dq3| ~ 2e-11 * |d3tau/dq3| plus round-off eps |tau| / h
+/// ~ 2e-11 |tau|, on |tau| up to ~1e3 N m; seen 4e-9 on chinup14 and 5.5e-8 on the
+/// 28-dof random tree, while a missing chain-rule term is O(1) relative.
+inline constexpr double kJacobianFd = 1e-6;
+
 /// Route 1 against Winter's Table A.5 moments: the project target (N m, per joint and phase).
 inline constexpr double kWinterMomentRms = 0.4;
 
