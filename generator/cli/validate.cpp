@@ -43,7 +43,7 @@ void print_summary(const Model& m) {
                              m.bodies[static_cast<std::size_t>(j.child)].name);
   std::cout << fmt::format("coordinates: {}\n", m.dof());
   for (int k = 0; k < m.dof(); ++k)
-    std::cout << fmt::format("  q[{}] {}\n", k, m.joints[static_cast<std::size_t>(m.coordinates[static_cast<std::size_t>(k)])].name);
+    std::cout << fmt::format("  q[{}] {}\n", k, m.coordinate_joint(k).name);
   std::cout << fmt::format("gravity: [{:.6g}, {:.6g}, {:.6g}] m/s^2\n", m.gravity.x(), m.gravity.y(), m.gravity.z());
   std::cout << fmt::format("total mass: {:.10g} kg\n", m.total_mass());
   const Eigen::Vector3d com = whole_body_com(m, body_poses(m, Eigen::VectorXd::Zero(m.dof())));

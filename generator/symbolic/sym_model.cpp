@@ -46,7 +46,7 @@ SymModel::SymModel(const Model& model, ParamMode mode, bool float_constants)
     : model_(&model), mode_(mode), float_constants_(float_constants) {
   const int n = model.dof();
   for (int k = 0; k < n; ++k) {
-    const std::string& name = model.joints[static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(k)])].name;
+    const std::string& name = model.coordinate_joint(k).name;
     q.emplace_back("q[" + std::to_string(k) + "]", "q_{" + name + "}");
     qd.emplace_back("qd[" + std::to_string(k) + "]", "qd_{" + name + "}");
     qdd.emplace_back("qdd[" + std::to_string(k) + "]", "qdd_{" + name + "}");

@@ -58,6 +58,11 @@ struct Model {
 
   int dof() const { return static_cast<int>(coordinates.size()); }
 
+  /// The joint of generalized coordinate k (q order).
+  const Joint& coordinate_joint(int k) const {
+    return joints[static_cast<std::size_t>(coordinates[static_cast<std::size_t>(k)])];
+  }
+
   /// Names of the generalized coordinates in q order (the movable joints' names).
   std::vector<std::string> coordinate_names() const {
     std::vector<std::string> names;

@@ -59,7 +59,7 @@ std::optional<std::pair<Eigen::Index, double>> coordinate(const Model& model, co
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) return std::nullopt;
   const auto k = it - names.begin();
-  const bool hinge = model.joints[static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(k)])].type == JointType::kRevolute;
+  const bool hinge = model.coordinate_joint(k).type == JointType::kRevolute;
   return std::pair<Eigen::Index, double>{k, hinge ? M_PI / 180.0 : 1.0};
 }
 

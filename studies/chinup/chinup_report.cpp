@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 bool is_hinge(const Model& m, int k) {
-  return m.joints[static_cast<std::size_t>(m.coordinates[static_cast<std::size_t>(k)])].type == JointType::kRevolute;
+  return m.coordinate_joint(k).type == JointType::kRevolute;
 }
 
 std::vector<double> column(const Eigen::MatrixXd& m, int k) {

@@ -53,7 +53,7 @@ void read_state_into(const YamlReader& r, const YAML::Node& node, const Model& m
   if (node["q"] && node["q_deg"]) r.fail(node["q_deg"], element, "give q or q_deg, not both");
   Eigen::VectorXd deg = Eigen::VectorXd::Ones(n);
   for (int k = 0; k < n; ++k)
-    if (model.joints[static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(k)])].type == JointType::kRevolute)
+    if (model.coordinate_joint(k).type == JointType::kRevolute)
       deg[k] = kDegree;
   read_into(r, node["q"], model, element + ".q", Eigen::VectorXd::Ones(n), q);
   read_into(r, node["q_deg"], model, element + ".q_deg", deg, q);
@@ -99,16 +99,6 @@ void check_topology(const Model& model) {
     throw ModelError(model.source_path, 0, "chinup",
                      "the model does not have the topology of the built-in chinup14 dynamics "
                      "(14 coordinates bar_x ... ankle_r, 15 bodies)");
-}
-
-template <class F>
-void for_each_sample(const Boundary& b, int samples, F f) {
-  if (samples < 2) throw std::invalid_argument(fmt::format("chinup: need at least 2 samples, got {}", samples));
-  const SectionalPlan p = plan(b);
-  for (int k = 0; k <= samples; ++k) {
-    const double t = k == samples ? b.t2 : b.t1 + (b.t2 - b.t1) * k / samples;
-    f(k, t, p);
-  }
 }
 
 }  // namespace
@@ -200,26 +190,27 @@ SectionalPlan plan(const Boundary& b) {
 }
 
 Result run(const Model& model, const Boundary& b, int samples) {
+  if (samples < 2) throw std::invalid_argument(fmt::format("chinup: need at least 2 samples, got {}", samples));
   check_topology(model);
-  const auto p = parameters_from_model<dyn::Parameters>(model);
+  const auto params = parameters_from_model<dyn::Parameters>(model);
   Result result;
   Trajectory& tr = result.trajectory;
   const int n = model.dof();
   tr.t.resize(samples + 1);
   for (Eigen::MatrixXd* m : {&tr.q, &tr.qd, &tr.qdd, &tr.tau, &tr.power}) m->resize(samples + 1, n);
-  double lq_cost = 0.0;
-  for_each_sample(b, samples, [&](int k, double t, const SectionalPlan& plan) {
+  const SectionalPlan p = plan(b);
+  for (int k = 0; k <= samples; ++k) {
+    const double t = k == samples ? b.t2 : b.t1 + (b.t2 - b.t1) * k / samples;
     tr.t[k] = t;
-    tr.q.row(k) = plan.q(t).transpose();
-    tr.qd.row(k) = plan.qd(t).transpose();
-    tr.qdd.row(k) = plan.qdd(t).transpose();
-    tr.tau.row(k) = dyn::inverse_dynamics(tr.q.row(k), tr.qd.row(k), tr.qdd.row(k), p).transpose();  // rows, no copies
-    lq_cost = plan.cost();
-  });
+    tr.q.row(k) = p.q(t).transpose();
+    tr.qd.row(k) = p.qd(t).transpose();
+    tr.qdd.row(k) = p.qdd(t).transpose();
+    tr.tau.row(k) = dyn::inverse_dynamics(tr.q.row(k), tr.qd.row(k), tr.qdd.row(k), params).transpose();  // rows, no copies
+  }
   tr.power = joint_powers(tr.tau, tr.qd);
   result.energies.absolute = absolute_work(tr.t, tr.tau, tr.qd);
   result.energies.positive = positive_work(tr.t, tr.tau, tr.qd);
-  result.energies.lq_cost = lq_cost;
+  result.energies.lq_cost = p.cost();
   result.energies.delta_u = potential_energy(model, b.q2) - potential_energy(model, b.q1);
   return result;
 }
