@@ -9,17 +9,13 @@ namespace mbgen {
 
 using GiNaC::ex;
 
-ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& sm, const std::vector<ex>& mass_matrix,
-                                           const std::vector<ex>& bias, const std::vector<ex>& tau,
-                                           Program& program) {
+LtdlFactor::LtdlFactor(const SymModel& sm, const std::vector<ex>& mass_matrix, Program& program)
+    : n_(static_cast<std::size_t>(sm.dof())), ancestors_(n_), descendants_(n_), d_(n_), inv_d_(n_) {
   const Model& model = sm.model();
-  const auto n = static_cast<std::size_t>(sm.dof());
-
+  const std::size_t n = n_;
   // coordinates in joint order (parents first), and each one's ancestor and descendant coordinates
-  std::vector<std::size_t> order;
   for (const Joint& joint : model.joints)
-    if (joint.coordinate >= 0) order.push_back(static_cast<std::size_t>(joint.coordinate));
-  std::vector<std::vector<std::size_t>> ancestors(n), descendants(n);
+    if (joint.coordinate >= 0) order_.push_back(static_cast<std::size_t>(joint.coordinate));
   for (std::size_t k = 0; k < n; ++k) {
     auto jj = static_cast<std::size_t>(model.coordinates[k]);
     for (auto p = static_cast<std::size_t>(model.joints[jj].parent); p != 0;
@@ -27,42 +23,54 @@ ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& sm, const std::vector
       jj = static_cast<std::size_t>(model.bodies[p].parent_joint);
       if (model.joints[jj].coordinate < 0) continue;
       const auto i = static_cast<std::size_t>(model.joints[jj].coordinate);
-      ancestors[k].push_back(i);
-      descendants[i].push_back(k);
+      ancestors_[k].push_back(i);
+      descendants_[i].push_back(k);
     }
   }
 
   // factor, from the leaves up: U(k, i) = L(k, i) D_k for i an ancestor of k
-  std::map<std::pair<std::size_t, std::size_t>, ex> u, l;
-  std::vector<ex> d(n), inv_d(n);
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+  std::map<std::pair<std::size_t, std::size_t>, ex> u;
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
     const std::size_t k = *it;
     ex dk = mass_matrix[k * n + k];
-    for (const std::size_t m : descendants[k]) dk -= u.at({m, k}) * l.at({m, k});
-    d[k] = program.let(dk);
-    inv_d[k] = program.let(GiNaC::pow(d[k], -1));
-    for (const std::size_t i : ancestors[k]) {
+    for (const std::size_t m : descendants_[k]) dk -= u.at({m, k}) * l_.at({m, k});
+    d_[k] = program.let(dk);
+    inv_d_[k] = program.let(GiNaC::pow(d_[k], -1));
+    for (const std::size_t i : ancestors_[k]) {
       ex uki = mass_matrix[k * n + i];
-      for (const std::size_t m : descendants[k]) uki -= u.at({m, k}) * l.at({m, i});
+      for (const std::size_t m : descendants_[k]) uki -= u.at({m, k}) * l_.at({m, i});
       u[{k, i}] = program.let(uki);
-      l[{k, i}] = program.let(u.at({k, i}) * inv_d[k]);
+      l_[{k, i}] = program.let(u.at({k, i}) * inv_d_[k]);
     }
   }
+}
 
-  // L^T y = tau - h from the leaves up, then L qdd = D^-1 y from the root down
-  std::vector<ex> y(n), qdd(n);
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+std::vector<ex> LtdlFactor::solve(const std::vector<ex>& b, Program& program) const {
+  // L^T y = b from the leaves up, then L x = D^-1 y from the root down
+  std::vector<ex> y(n_), x(n_);
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
     const std::size_t k = *it;
-    ex yk = tau[k] - bias[k];
-    for (const std::size_t m : descendants[k]) yk -= l.at({m, k}) * y[m];
+    ex yk = b[k];
+    for (const std::size_t m : descendants_[k])
+      if (!y[m].is_zero()) yk -= l_.at({m, k}) * y[m];
     y[k] = program.let(yk);
   }
-  for (const std::size_t k : order) {
-    ex x = y[k] * inv_d[k];
-    for (const std::size_t i : ancestors[k]) x -= l.at({k, i}) * qdd[i];
-    qdd[k] = program.let(x);
+  for (const std::size_t k : order_) {
+    ex xk = y[k] * inv_d_[k];
+    for (const std::size_t i : ancestors_[k])
+      if (!x[i].is_zero()) xk -= l_.at({k, i}) * x[i];
+    x[k] = program.let(xk);
   }
-  return {qdd, d};
+  return x;
+}
+
+ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& sm, const std::vector<ex>& mass_matrix,
+                                           const std::vector<ex>& bias, const std::vector<ex>& tau,
+                                           Program& program) {
+  const LtdlFactor factor(sm, mass_matrix, program);
+  std::vector<ex> b;
+  for (std::size_t k = 0; k < tau.size(); ++k) b.push_back(tau[k] - bias[k]);
+  return {factor.solve(b, program), factor.pivot()};
 }
 
 CoordinateTree coordinate_tree(const Model& model) {

@@ -10,6 +10,9 @@
 #include "program.hpp"
 #include "sym_model.hpp"
 
+#include <cstddef>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace mbgen {
@@ -19,17 +22,40 @@ struct ForwardDynamicsSolve {
   std::vector<GiNaC::ex> pivot;  ///< D of M = L^T D L, n: all positive iff M is positive definite
 };
 
-/// \brief Joint accelerations from a mass matrix and bias forces, without pivoting.
+/// \brief M = L^T D L along the tree, without pivoting (L unit lower triangular,
+/// \f$L_{ki} \ne 0\f$ only for i an ancestor of k). From the leaves up:
+/// \f$U_{ki} = M_{ki} - \sum_{m \succ k} U_{mk} L_{mi}\f$, \f$D_k = M_{kk} - \sum_{m \succ k} U_{mk} L_{mk}\f$,
+/// \f$L_{ki} = U_{ki} / D_k\f$ (\f$m \succ k\f$: the descendants of k); n divisions, no square roots.
+class LtdlFactor {
+ public:
+  /// \param model: symbolic model (gives the tree over the coordinates)
+  /// \param mass_matrix: M, row-major n*n, zero where neither coordinate is an ancestor of the other
+  /// \param program: receives the temporaries
+  LtdlFactor(const SymModel& model, const std::vector<GiNaC::ex>& mass_matrix, Program& program);
+
+  /// x = M^-1 b: \f$L^T y = b\f$ from the leaves up, then \f$L x = D^{-1} y\f$ from the root
+  /// down. Structural zeros of b cost nothing (a unit vector touches only its ancestors).
+  /// \param b: n, coordinate order
+  std::vector<GiNaC::ex> solve(const std::vector<GiNaC::ex>& b, Program& program) const;
+
+  const std::vector<GiNaC::ex>& pivot() const { return d_; }
+
+ private:
+  std::size_t n_;
+  std::vector<std::size_t> order_;  ///< coordinates in joint order: parents first
+  std::vector<std::vector<std::size_t>> ancestors_, descendants_;
+  std::vector<GiNaC::ex> d_, inv_d_;
+  std::map<std::pair<std::size_t, std::size_t>, GiNaC::ex> l_;
+};
+
+/// \brief Joint accelerations from a mass matrix and bias forces: LtdlFactor of M,
+/// then its solve of \f$\tau - h\f$.
 /// \param model: symbolic model (gives the tree over the coordinates)
-/// \param mass_matrix: M, row-major n*n, zero where neither coordinate is an ancestor of the other
+/// \param mass_matrix: M, row-major n*n
 /// \param bias: V + G, n
 /// \param tau: joint forces, n
 /// \param program: receives the temporaries
-/// With L unit lower triangular (\f$L_{ki} \ne 0\f$ only for i an ancestor of k), from the leaves up:
-/// \f$U_{ki} = M_{ki} - \sum_{m \succ k} U_{mk} L_{mi}\f$, \f$D_k = M_{kk} - \sum_{m \succ k} U_{mk} L_{mk}\f$,
-/// \f$L_{ki} = U_{ki} / D_k\f$ (\f$m \succ k\f$: the descendants of k); then
-/// \f$L^T y = \tau - h\f$, \f$L \ddot q = D^{-1} y\f$.
-/// \return qdd and the pivots D; n divisions, no square roots
+/// \return qdd and the pivots D
 ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& model, const std::vector<GiNaC::ex>& mass_matrix,
                                            const std::vector<GiNaC::ex>& bias, const std::vector<GiNaC::ex>& tau,
                                            Program& program);

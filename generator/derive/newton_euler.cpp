@@ -3,6 +3,7 @@
 #include "cse.hpp"
 #include "kinematics.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace mbgen {
@@ -29,8 +30,14 @@ bool is_revolute(const Joint& j) { return j.type == JointType::kRevolute; }
 
 }  // namespace
 
+std::vector<OriginInertia> origin_inertia(const SymModel& sm) {
+  std::vector<OriginInertia> r;
+  for (const SymBody& body : sm.bodies) r.push_back({body.mass, body.mass * body.com, inertia_about_origin(body)});
+  return r;
+}
+
 std::vector<ex> newton_euler(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program,
-                             bool with_qd, bool with_qdd, bool with_gravity) {
+                             bool with_qd, bool with_qdd, bool with_gravity, const std::vector<OriginInertia>* given) {
   const Model& model = sm.model();
   const std::size_t nb = model.bodies.size();
   std::vector<Vec3> w(nb, sym::zero3()), dw(nb, sym::zero3()), a(nb, sym::zero3());
@@ -66,13 +73,15 @@ std::vector<ex> newton_euler(const SymModel& sm, const std::vector<JointFrame>& 
 
   // body forces about each body origin: f = m a + dw x h + w x (w x h),
   // n = I dw + w x (I w) + h x a, with h = m c and I about the origin
+  if (given && given->size() != nb) throw std::invalid_argument("newton_euler: one OriginInertia per body expected");
+  const std::vector<OriginInertia> own = given ? std::vector<OriginInertia>{} : origin_inertia(sm);
+  const std::vector<OriginInertia>& bodies = given ? *given : own;
   std::vector<Vec3> force(nb), moment(nb);
   for (std::size_t b = 0; b < nb; ++b) {
-    const SymBody& body = sm.bodies[b];
-    const Vec3 h = program.let(body.mass * body.com);
-    const Mat3 inertia = program.let(inertia_about_origin(body));
+    const Vec3 h = program.let(bodies[b].first_moment);
+    const Mat3 inertia = program.let(bodies[b].inertia);
     const Vec3 wh = program.let(sym::cross(w[b], h));
-    force[b] = program.let(body.mass * a[b] + sym::cross(dw[b], h) + sym::cross(w[b], wh));
+    force[b] = program.let(bodies[b].mass * a[b] + sym::cross(dw[b], h) + sym::cross(w[b], wh));
     const Vec3 iw = program.let(sym::mul(inertia, w[b]));
     moment[b] = program.let(sym::mul(inertia, dw[b]) + sym::cross(w[b], iw) + sym::cross(h, a[b]));
   }

@@ -22,10 +22,24 @@ struct Dynamics {
   std::vector<GiNaC::ex> inverse_dynamics;  ///< tau, n
 };
 
+/// A body's inertial parameters about its frame origin, in body axes: the form in
+/// which the dynamics are linear (mass m, first moment h = m c, inertia I_O).
+struct OriginInertia {
+  GiNaC::ex mass;
+  sym::Vec3 first_moment;
+  sym::Mat3 inertia;
+};
+
+/// The model's bodies in origin form: \f$h = m c\f$, \f$I_O = I_C + m(c^T c\,E - c c^T)\f$.
+std::vector<OriginInertia> origin_inertia(const SymModel& model);
+
 /// Recursive Newton-Euler with the given velocity and acceleration terms
 /// switched on or off (off = structurally zero, not a zero value).
+/// \param inertia: the bodies' inertial parameters, one per body; the model's own
+/// (origin_inertia) when null
 std::vector<GiNaC::ex> newton_euler(const SymModel& model, const std::vector<JointFrame>& frames,
-                                    Program& program, bool with_qd, bool with_qdd, bool with_gravity);
+                                    Program& program, bool with_qd, bool with_qdd, bool with_gravity,
+                                    const std::vector<OriginInertia>* inertia = nullptr);
 
 /// \brief Composite-rigid-body mass matrix in world axes.
 /// Each subtree's composite inertia is summed once in world axes about the world

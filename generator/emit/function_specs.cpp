@@ -124,6 +124,90 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
   return specs;
 }
 
+namespace {
+
+const char* const kDerivativeConvention =
+    "\n/// Entry (i, j) of a matrix d y / d x is the partial derivative of y_i by x_j.";
+
+// the rows of the forward dynamics' derivative functions that run as loops over the tree
+OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
+  const auto n = static_cast<long>(tree.parent.size());
+  long pairs = 0;
+  for (std::size_t k = 0; k < tree.parent.size(); ++k)
+    for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<std::size_t>(i)]) ++pairs;
+  OpCount ops;
+  ops.muls = columns * (2 * pairs + n);
+  ops.adds = columns * 2 * pairs;
+  return ops;
+}
+
+}  // namespace
+
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+  const int n = sm.dof();
+  const InverseDynamicsPartials id = inverse_dynamics_partials(sm, d, program);
+  std::vector<FunctionSpec> specs;
+  FunctionSpec idd{"inverse_dynamics_derivatives", "derivatives",
+                   std::string("Partial derivatives of the inverse dynamics tau(q, qd, qdd) (inverse_dynamics) by\n"
+                               "/// q and qd, by forward-mode differentiation of its program; d tau / d qdd is mass_matrix(q).") +
+                       kDerivativeConvention,
+                   {"q", "qd", "qdd"}, "dtau_dq and dtau_dqd, kDof x kDof each", "r", {}, {}};
+  idd.fields = {{"dtau_dq", matrix_shape(n), id.dtau_dq}, {"dtau_dqd", matrix_shape(n), id.dtau_dqd}};
+  idd.result_struct = "InverseDynamicsDerivatives";
+  specs.push_back(std::move(idd));
+
+  FunctionSpec fdd{"forward_dynamics_derivatives", "derivatives",
+                   std::string("Forward dynamics qdd = FD(q, qd, tau) and its partial derivatives, from one\n"
+                               "/// L^T D L factorisation of M: dqdd/dq = -M^-1 dtau/dq and dqdd/dqd = -M^-1 dtau/dqd at\n"
+                               "/// qdd = FD (the partials of inverse_dynamics_derivatives), dqdd/dtau = M^-1.") +
+                       kDerivativeConvention,
+                   {"q", "qd", "tau"}, "qdd (kDof) and dqdd_dq, dqdd_dqd, dqdd_dtau (kDof x kDof each); all NaN when a pivot of M is not positive",
+                   "r", {}, {}};
+  fdd.result_struct = "ForwardDynamicsDerivatives";
+  if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+    const CoordinateTree tree = coordinate_tree(sm.model());
+    fdd.brief += "\n/// The factorisation and the solves run as loops over the tree, as in forward_dynamics.";
+    fdd.template_file = "forward_dynamics_derivatives_loop.in";
+    fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
+    fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                           {"ROW_STARTS", int_list(tree.row_start)},
+                           {"ROWS", int_list(tree.row)},
+                           {"PACKED", std::to_string(tree.row.size())}};
+    fdd.template_inputs = {"q", "qd", "tau"};
+    fdd.template_ops = ltdl_loop_ops(tree);
+    fdd.template_ops += ltdl_solve_loop_ops(tree, 3L * n);
+    fdd.calls = {"inverse_dynamics_derivatives"};
+  } else {
+    std::vector<GiNaC::ex> tau;
+    for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
+    const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, id, tau, program);
+    fdd.template_file = "forward_dynamics_derivatives.in";
+    fdd.fields = {{"qdd", vector_shape(n), fd.qdd},
+                  {"dqdd_dq", matrix_shape(n), fd.dqdd_dq},
+                  {"dqdd_dqd", matrix_shape(n), fd.dqdd_dqd},
+                  {"dqdd_dtau", matrix_shape(n), fd.dqdd_dtau}};
+    for (int k = 0; k < n; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.pivot[static_cast<std::size_t>(k)]});
+  }
+  specs.push_back(std::move(fdd));
+
+  const InertialRegressor reg = inertial_regressor(sm, program);
+  const int columns = static_cast<int>(reg.pi.size());
+  specs.push_back({"regressor", "regressor",
+                   "Inertial-parameter regressor Y(q, qd, qdd): inverse_dynamics(q, qd, qdd) = Y pi with\n"
+                   "/// pi = inertial_parameters(), ten columns per moving body in the order of\n"
+                   "/// kMovingBodies: m, m c_x, m c_y, m c_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz (c the CoM in\n"
+                   "/// the body frame, I the inertia about the body frame origin, body axes).",
+                   {"q", "qd", "qdd"}, "Y, kDof x kInertialParameters", "Y",
+                   {"kDof", "kInertialParameters", n, columns, false}, reg.y, "Inputs are finite."});
+  specs.push_back({"inertial_parameters", "regressor",
+                   "The inertial parameters pi of regressor(): ten per moving body (kMovingBodies), m, m c,\n"
+                   "/// then I_xx, I_xy, I_xz, I_yy, I_yz, I_zz about the body frame origin (body axes), with\n"
+                   "/// I_O = I_C + m (c^T c E - c c^T) from the CoM inertia I_C of the model.",
+                   {}, "pi, kInertialParameters (kg, kg m, kg m^2)", "pi",
+                   {"kInertialParameters", "1", columns, 1, false}, reg.pi, "None."});
+  return specs;
+}
+
 // world-frame kinematics of every body, with CoM and angular Jacobians
 // (the CoM Jacobians are Kane's partial velocities V_{k,i}, the angular ones omega_{k,i})
 std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "constraints.hpp"
+#include "dynamics_derivatives.hpp"
 #include "emit_cpp.hpp"
 #include "kane.hpp"
 #include "kinematics.hpp"
@@ -33,6 +34,13 @@ struct Shape {
 inline const char* const kDynamicsPre =
     "Inputs are finite; for a model that passes validation M(q) is symmetric\n/// positive definite.";
 
+// One member of a result struct (inverse_dynamics_derivatives and the like).
+struct Field {
+  std::string name;
+  Shape shape;
+  std::vector<GiNaC::ex> values;  ///< row-major
+};
+
 struct FunctionSpec {
   std::string name;
   std::string file;
@@ -48,6 +56,9 @@ struct FunctionSpec {
   std::map<std::string, std::string> template_values = {};  ///< its own placeholders
   std::vector<std::string> template_inputs = {};            ///< inputs it reads itself (not in the body)
   OpCount template_ops = {};  ///< arithmetic of its own code (the loop forward dynamics), exact
+  std::vector<Field> fields = {};  ///< a struct result: its members, instead of values
+  std::string result_struct = {};  ///< the struct template (model_info.hpp.in) when fields are given
+  std::vector<std::string> calls = {};  ///< emitted functions its template calls (their operations count too)
 };
 
 Shape vector_shape(int n);
@@ -65,6 +76,10 @@ std::string forward_dynamics_template(const Model& model);
 
 /// bias (V + G) and forward_dynamics; the unrolled form adds its L^T D L to `program`.
 std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program);
+
+/// inverse_dynamics_derivatives, forward_dynamics_derivatives, regressor and
+/// inertial_parameters; the unrolled forward-dynamics derivatives add their solves to `program`.
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program);
 
 /// World-frame poses, CoM positions, velocities, accelerations and Jacobians of every body.
 std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv);

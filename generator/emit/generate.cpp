@@ -1,11 +1,13 @@
 #include "generate.hpp"
 
+#include "forward_dynamics.hpp"
 #include "function_specs.hpp"
 #include "model_io.hpp"
 #include "program.hpp"
 #include "templates.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
@@ -60,6 +62,20 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
   if (!vectors.empty() && vectors.front() != "q")
     throw std::logic_error("emit: " + spec.name + " takes vectors but not q first");
   Signature sig;
+  if (spec.inputs.empty()) {  // a function of the parameters alone (or of nothing)
+    if (!symbolic) {
+      sig.template_params = "class S = double";
+      sig.scalar = "S";
+      sig.docs = "/// \\tparam S: the result's scalar type, double unless given";
+      return sig;
+    }
+    sig.template_params = "class P";
+    sig.scalar = "P";
+    sig.args = "const Parameters<P>& p";
+    sig.docs = "/// \\tparam P: the parameters' scalar type, and the result's\n/// \\param " + input_docs().at("p");
+    sig.prologue = "  using S = P;\n";
+    return sig;
+  }
   const std::string sq = vectors.empty() ? "S" : "typename DerivedQ::Scalar";
   std::vector<std::string> params;
   if (vectors.empty()) params.emplace_back("class S = double");
@@ -159,21 +175,32 @@ std::string quoted_list(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string element_lvalue(const FunctionSpec& spec, std::size_t i) {
-  const Shape& sh = spec.shape;
+// the members of the result structs of model_info.hpp.in, in declaration order
+const std::vector<std::string>& struct_members(const std::string& name) {
+  static const std::map<std::string, std::vector<std::string>> members{
+      {"InverseDynamicsDerivatives", {"dtau_dq", "dtau_dqd"}},
+      {"ForwardDynamicsDerivatives", {"qdd", "dqdd_dq", "dqdd_dqd", "dqdd_dtau"}}};
+  return members.at(name);
+}
+
+std::string element_lvalue(const std::string& result, const Shape& sh, std::size_t i) {
   const auto size = static_cast<std::size_t>(sh.n_rows * sh.n_cols);
   const std::size_t body = i / size, r = i % size / static_cast<std::size_t>(sh.n_cols),
                     c = i % static_cast<std::size_t>(sh.n_cols);
-  const std::string base = sh.per_body ? fmt::format("{}[{}]", spec.result, body) : spec.result;
+  const std::string base = sh.per_body ? fmt::format("{}[{}]", result, body) : result;
   if (sh.n_cols == 1) return sh.per_body ? fmt::format("{}({})", base, r) : fmt::format("{}[{}]", base, r);
   return fmt::format("{}({}, {})", base, r, c);
 }
 
+// `called`: the operations of the emitted functions that spec's template calls
 EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, ParamMode mode,
-                              const std::map<std::string, std::string>& tpl, CseCache& cache) {
+                              const std::map<std::string, std::string>& tpl, CseCache& cache, const OpCount& called) {
   std::vector<Output> outputs;
   for (std::size_t i = 0; i < spec.values.size(); ++i)
-    if (!spec.values[i].is_zero()) outputs.push_back({element_lvalue(spec, i), spec.values[i]});
+    if (!spec.values[i].is_zero()) outputs.push_back({element_lvalue(spec.result, spec.shape, i), spec.values[i]});
+  for (const Field& f : spec.fields)
+    for (std::size_t i = 0; i < f.values.size(); ++i)
+      if (!f.values[i].is_zero()) outputs.push_back({element_lvalue(spec.result + "." + f.name, f.shape, i), f.values[i]});
   outputs.insert(outputs.end(), spec.extra.begin(), spec.extra.end());
   const EmittedBody body = emit_body(program, outputs, &cache);
 
@@ -186,19 +213,41 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
     if (!body.uses(in) && std::find(own.begin(), own.end(), in) == own.end())
       unused += fmt::format("  static_cast<void>({});\n", in);
   }
-  const bool time_only = std::none_of(spec.inputs.begin(), spec.inputs.end(), is_vector_input);
+  const bool time_only = !spec.inputs.empty() && std::none_of(spec.inputs.begin(), spec.inputs.end(), is_vector_input);
   if (time_only && body.uses("p"))  // its docs say that p is not read
     throw std::logic_error("emit: " + spec.name + " of t alone reads the parameters");
   const std::string element = fmt::format("Eigen::Matrix<S, {}, {}>", spec.shape.rows, spec.shape.cols);
   const std::string returned = fmt::format("Eigen::Matrix<{}, {}, {}>", sig.scalar, spec.shape.rows, spec.shape.cols);
+  OpCount in_template = spec.template_ops;
+  in_template += called;
+  std::string ops_line = ops_doc(body.ops, in_template);
+  if (!spec.calls.empty())
+    ops_line += fmt::format(",\n/// the loops' count including the {} they call", fmt::join(spec.calls, ", "));
   std::map<std::string, std::string> values{
       {"BRIEF", spec.brief}, {"PARAM_DOCS", sig.docs}, {"RETURN_DOC", spec.return_doc},
-      {"OPS", ops_doc(body.ops, spec.template_ops)}, {"TEMPLATE_PARAMS", sig.template_params}, {"NAME", spec.name},
+      {"OPS", ops_line}, {"TEMPLATE_PARAMS", sig.template_params}, {"NAME", spec.name},
       {"ARGS", sig.args}, {"PROLOGUE", sig.prologue}, {"UNUSED", unused}, {"RESULT", spec.result}, {"BODY", body.code}};
   values.insert(spec.template_values.begin(), spec.template_values.end());
-  const std::string file =
-      !spec.template_file.empty() ? spec.template_file : spec.shape.per_body ? "array_function.in" : "function.in";
-  if (spec.shape.per_body) {
+  const std::string file = !spec.template_file.empty() ? spec.template_file
+                           : !spec.fields.empty()      ? "struct_function.in"
+                           : spec.shape.per_body       ? "array_function.in"
+                                                       : "function.in";
+  if (!spec.result_struct.empty()) {
+    // a struct of matrices: every member zeroed first; NaN in all of them where the template says so
+    std::string zero, nan;
+    for (const std::string& member : struct_members(spec.result_struct)) {
+      zero += fmt::format("  {}.{}.setZero();\n", spec.result, member);
+      nan += fmt::format("      {}.{}.setConstant(nan);\n", spec.result, member);
+    }
+    values.emplace("RETURN_TYPE", fmt::format("{}<{}>", spec.result_struct, sig.scalar));
+    values.emplace("RESULT_TYPE", fmt::format("{}<S>", spec.result_struct));
+    if (file == "struct_function.in") values.emplace("PRE", spec.pre);
+    if (file != "forward_dynamics_derivatives_loop.in") values.emplace("ZERO", zero);
+    if (file != "struct_function.in") values.emplace("NAN", nan);
+    if (file == "forward_dynamics_derivatives_loop.in")
+      values.emplace("CALL_ARGS", fmt::format("q.template cast<S>(), qd.template cast<S>(), {}.qdd{}", spec.result,
+                                              mode == ParamMode::kSymbolic ? ", p" : ""));
+  } else if (spec.shape.per_body) {
     values.emplace("ELEMENT_TYPE", element);
     values.emplace("RETURN_TYPE", fmt::format("std::array<{}, kBodies>", returned));
   } else {
@@ -207,7 +256,7 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
     if (spec.template_file.empty()) values.emplace("PRE", spec.pre);  // a template of its own states its own
   }
   OpCount ops = body.ops;
-  ops += spec.template_ops;
+  ops += in_template;
   return {spec.name, spec.file, ops, fill_template(tpl.at(file), values, file)};
 }
 
@@ -273,6 +322,10 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   for (FunctionSpec& s : dynamics_extra_specs(sm, d, program)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
+  start = Clock::now();
+  for (FunctionSpec& s : derivative_specs(sm, d, program)) specs.push_back(std::move(s));
+  progress(fmt::format("derivatives and regressor: {} temporaries in all, {:.2f} s", program.temps().size(),
+                       seconds(start)));
   // constraint terms on the same world kinematics, with t the time symbol of the emitted functions
   const bool constrained = options.constraints.size() > 0;
   std::vector<std::string> constraint_names;
@@ -295,7 +348,13 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   for (const FunctionSpec& spec : specs) {
     check_interrupt();
     progress("emitting " + spec.name);
-    functions.push_back(emit_function(program, spec, options.mode, tpl, cache));
+    OpCount called;
+    for (const std::string& name : spec.calls) {
+      const auto f = std::find_if(functions.begin(), functions.end(), [&](const EmittedFunction& e) { return e.name == name; });
+      if (f == functions.end()) throw std::logic_error("emit: " + spec.name + " calls " + name + ", not emitted before it");
+      called += f->ops;
+    }
+    functions.push_back(emit_function(program, spec, options.mode, tpl, cache, called));
   }
 
   const std::string sources =
@@ -317,6 +376,9 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   const std::string dir = options.name + "/";
   std::vector<std::string> body_names;
   for (const Body& b : model.bodies) body_names.push_back(b.name);
+  const std::vector<std::size_t> moving = moving_bodies(model);
+  std::string moving_list;
+  for (std::size_t k = 0; k < moving.size(); ++k) moving_list += (k ? ", " : "") + std::to_string(moving[k]);
   const std::map<std::string, std::string> info{
       {"BANNER", banner({})},
       {"MODEL", options.name},
@@ -324,6 +386,8 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       {"NB", std::to_string(model.bodies.size())},
       {"JOINT_NAMES", quoted_list(model.coordinate_names())},
       {"BODY_NAMES", quoted_list(body_names)},
+      {"NMB", std::to_string(moving.size())},
+      {"MOVING_BODIES", moving_list},
       {"NC", std::to_string(constraint_names.size())},
       {"CONSTRAINT_NAMES", quoted_list(constraint_names)},
       {"CONSTRAINT_HOLONOMIC", constraint_holonomic},
@@ -384,9 +448,11 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   }
 
   // templates, read once; their bytes go into the banner hash
-  const std::vector<std::string> template_names{"umbrella.hpp.in", "model_info.hpp.in", "parameters.in",
-                                                "quantity.hpp.in", "function.in", "array_function.in",
-                                                forward_dynamics_template(model)};
+  const bool loop = forward_dynamics_form(model) == ForwardDynamicsForm::kLoop;
+  const std::vector<std::string> template_names{
+      "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "function.in", "array_function.in",
+      "struct_function.in", forward_dynamics_template(model),
+      loop ? "forward_dynamics_derivatives_loop.in" : "forward_dynamics_derivatives.in"};
   // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';

@@ -116,4 +116,35 @@ std::vector<bool> Program::needed_by(const std::vector<ex>& outputs) const {
   return needed;
 }
 
+namespace {
+
+// whether e reads a symbol of `replaced`
+bool reads_any(const ex& e, const GiNaC::exmap& replaced) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (is_a<GiNaC::symbol>(*it) && replaced.count(*it)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<ex> substitute(Program& program, const std::vector<ex>& outputs, const GiNaC::exmap& replacements) {
+  for (const auto& [key, value] : replacements)
+    if (!is_a<GiNaC::symbol>(key) || program.index_of(key) >= 0)
+      throw std::invalid_argument("substitute: a replaced input is not an input symbol");
+  GiNaC::exmap replaced = replacements;  // grows by every temporary bound again
+  const std::vector<bool> needed = program.needed_by(outputs);
+  for (std::size_t i = 0; i < needed.size(); ++i) {
+    if (!needed[i]) continue;
+    // copies: let() appends to temps() and may move it
+    const ex definition = program.temps()[i].definition;
+    if (!reads_any(definition, replaced)) continue;
+    const ex symbol = program.temps()[i].symbol;
+    replaced[symbol] = program.let(definition.subs(replaced, GiNaC::subs_options::no_pattern));
+  }
+  std::vector<ex> result;
+  result.reserve(outputs.size());
+  for (const ex& y : outputs) result.push_back(y.subs(replaced, GiNaC::subs_options::no_pattern));
+  return result;
+}
+
 }  // namespace mbgen

@@ -79,6 +79,19 @@ class Program {
   GiNaC::exhashmap<int> by_symbol_;
 };
 
+/// \brief `outputs` with input symbols replaced by expressions, e.g. qdd by the
+/// temporaries of a forward-dynamics solve. Every temporary of `program` that the
+/// outputs need and that reads a replaced symbol, directly or through other
+/// temporaries, is bound again with the replacement (in program order, so the new
+/// temporaries share subexpressions as the old ones did); the others are kept.
+/// \param program: the program `outputs` are expressed over; receives the new temporaries
+/// \param outputs: expressions over inputs and temporaries of `program`
+/// \param replacements: input symbol -> expression over inputs and existing temporaries
+/// \return the outputs after replacement, in order
+/// \throw std::invalid_argument if a key of `replacements` is a temporary or not a symbol
+std::vector<GiNaC::ex> substitute(Program& program, const std::vector<GiNaC::ex>& outputs,
+                                  const GiNaC::exmap& replacements);
+
 /// True for a number, a symbol, or a number times a symbol.
 bool is_trivial(const GiNaC::ex& e);
 
