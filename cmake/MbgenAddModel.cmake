@@ -1,5 +1,6 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
-#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>] [SLEEF])
+#                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>]
+#                 [INERTIA strict|lenient] [SNAP_ANGLES <tol>] [SLEEF])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
@@ -8,7 +9,10 @@
 # a template, the constraints file or the mbgen executable changes. <id>
 # defaults to the model file's stem; the other options are those of
 # `mbgen generate` (CONSTRAINTS is --constraints: <id>/constraints.hpp with
-# the constraint terms of that file, models/constraints.md). SLEEF defines
+# the constraint terms of that file, models/constraints.md; INERTIA is --inertia:
+# lenient accepts vendor inertia tensors that no rigid body can have, with a
+# warning each, as long as the mass matrix stays positive definite; SNAP_ANGLES is
+# --snap-angles). SLEEF defines
 # MBGEN_USE_SLEEF for every target that links <target> and links SLEEF (Debian
 # libsleef-dev): the sin and cos of the joint angles are then computed four at a
 # time in code compiled with AVX2 (-mavx2, or -march=native on an AVX2 machine).
@@ -22,7 +26,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -60,6 +64,15 @@ function(mbgen_add_model target)
   endif()
 
   set(options --name ${id} --params ${params} --templates ${templates})
+  if(arg_INERTIA)
+    if(NOT arg_INERTIA MATCHES "^(strict|lenient)$")
+      message(FATAL_ERROR "mbgen_add_model(${target}): INERTIA must be strict or lenient, not '${arg_INERTIA}'")
+    endif()
+    list(APPEND options --inertia ${arg_INERTIA})
+  endif()
+  if(arg_SNAP_ANGLES)
+    list(APPEND options --snap-angles ${arg_SNAP_ANGLES})
+  endif()
   if(arg_SUBJECT)
     list(APPEND options --subject ${arg_SUBJECT})
   endif()

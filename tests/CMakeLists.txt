@@ -45,6 +45,11 @@ endif()
 mbgen_add_model(mbgen_chain24 MODEL models/planar_chain24.urdf NAME chain24 PARAMS symbolic)
 mbgen_add_model(mbgen_tree28 MODEL models/random_tree28.urdf NAME tree28)
 target_link_libraries(mbgen_tests PRIVATE mbgen_chain24 mbgen_tree28)
+# A floating base (URDF floating joint: six coordinates) and a planar free pelvis
+# (YAML free2d: three), generated as users get them. multi_dof_joint_test.
+mbgen_add_model(mbgen_floating_base MODEL models/floating_base.urdf NAME floating_base)
+mbgen_add_model(mbgen_free2d_walker MODEL models/free2d_walker.yaml NAME free2d_walker)
+target_link_libraries(mbgen_tests PRIVATE mbgen_floating_base mbgen_free2d_walker)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,

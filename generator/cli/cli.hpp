@@ -1,6 +1,8 @@
 // The `mbgen <verb>` command line: each verb registers itself on the app.
 #pragma once
 
+#include "model_io.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <Eigen/Core>
@@ -20,6 +22,18 @@ inline constexpr int kExitBadInput = 2;  ///< invalid model, option or data file
 /// The three --gravity components as a vector; throws ModelError naming
 /// "--gravity" and the component when one is a NaN or an infinity.
 Eigen::Vector3d finite_gravity(const std::vector<double>& g);
+
+/// `--inertia strict|lenient` on a verb that loads a model (validate, generate).
+void add_inertia_option(CLI::App& cmd, std::string& inertia);
+
+/// `--snap-angles TOL` on a verb that loads a model; applies it to `load`, with a
+/// note on stderr of how many angles were snapped.
+void add_snap_angles_option(CLI::App& cmd, double& tolerance);
+void apply_snap_angles(double tolerance, LoadOptions& load);
+
+/// The validation options of an --inertia value; warnings go to stderr as
+/// "mbgen: warning: FILE:LINE: ELEMENT: ...".
+ValidationOptions validation_options(const std::string& inertia);
 
 /// A malformed command-line value (exit kExitBadInput).
 class UsageError : public std::runtime_error {

@@ -57,6 +57,8 @@ struct GenerateCliOptions {
   std::vector<double> gravity;
   std::string templates;
   std::size_t max_temporaries = kDefaultMaxTemporaries;
+  std::string inertia = "strict";
+  double snap_angles = 0.0;
 };
 
 int run_generate(const GenerateCliOptions& o) {
@@ -71,6 +73,8 @@ int run_generate(const GenerateCliOptions& o) {
   }
   LoadOptions load;
   load.subject = o.subject;
+  load.validation = validation_options(o.inertia);
+  apply_snap_angles(o.snap_angles, load);
   if (!o.gravity.empty()) load.gravity = finite_gravity(o.gravity);
   const Model model = load_model(o.model, load);
   // a bad constraints file stops here, before anything is derived or written
@@ -89,8 +93,10 @@ int run_generate(const GenerateCliOptions& o) {
     g.constraints_file_name = std::filesystem::path(o.constraints).filename().string();
     g.constraints_text = read_text_file(o.constraints);
   }
-  g.option_summary = fmt::format("{}, params {}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
-                                 o.gravity.empty() ? "" : fmt::format(", gravity [{}, {}, {}]", o.gravity[0], o.gravity[1], o.gravity[2]));
+  g.option_summary = fmt::format("{}, params {}{}{}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
+                                 o.gravity.empty() ? "" : fmt::format(", gravity [{}, {}, {}]", o.gravity[0], o.gravity[1], o.gravity[2]),
+                                 o.inertia == "lenient" ? ", inertia lenient" : "",
+                                 o.snap_angles > 0.0 ? fmt::format(", snap angles {:g}", o.snap_angles) : "");
   g.progress = [](const std::string& line) { std::cerr << "mbgen generate: " << line << "\n"; };
   g.max_temporaries = o.max_temporaries;
   g.interrupted = [] { return g_signal != 0; };
@@ -116,6 +122,8 @@ void add_generate_command(CLI::App& app, int& result) {
       ->check(CLI::IsMember({"numeric", "symbolic"}));
   cmd->add_option("--subject", opts->subject, "subject to scale a YAML model for (default: the file's)");
   cmd->add_option("--gravity", opts->gravity, "gravity X Y Z in m/s^2, world frame (URDF default 0 0 -9.81)")->expected(3);
+  add_inertia_option(*cmd, opts->inertia);
+  add_snap_angles_option(*cmd, opts->snap_angles);
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");
   cmd->add_option("--max-temporaries", opts->max_temporaries,
                   "expression-size limit: most intermediate quantities the derivation may create")

@@ -19,6 +19,8 @@ struct ValidateOptions {
   std::string model;
   std::string subject;
   std::vector<double> gravity;
+  std::string inertia = "strict";
+  double snap_angles = 0.0;
 };
 
 const char* type_name(JointType t) {
@@ -52,6 +54,33 @@ void print_summary(const Model& m) {
 
 }  // namespace
 
+void add_inertia_option(CLI::App& cmd, std::string& inertia) {
+  cmd.add_option("--inertia", inertia,
+                 "strict (default): an inertia tensor no rigid body can have, on a body that moves, is an error "
+                 "(all such bodies are listed); lenient: accepted with a warning each, if the mass matrix stays "
+                 "positive definite")
+      ->check(CLI::IsMember({"strict", "lenient"}));
+}
+
+void add_snap_angles_option(CLI::App& cmd, double& tolerance) {
+  cmd.add_option("--snap-angles", tolerance,
+                 "set joint-origin rpy angles within TOL rad of a multiple of 90 deg to it (vendor files write "
+                 "1.5708 for pi/2, which costs the rotations their zeros); off by default")
+      ->check(CLI::Range(0.0, 0.1));
+}
+
+void apply_snap_angles(double tolerance, LoadOptions& load) {
+  load.snap_angles = tolerance;
+  load.note = [](const std::string& line) { std::cerr << "mbgen: note: " << line << "\n"; };
+}
+
+ValidationOptions validation_options(const std::string& inertia) {
+  ValidationOptions v;
+  v.inertia = inertia == "lenient" ? InertiaPolicy::kLenient : InertiaPolicy::kStrict;
+  v.warning = [](const std::string& line) { std::cerr << "mbgen: warning: " << line << "\n"; };
+  return v;
+}
+
 Eigen::Vector3d finite_gravity(const std::vector<double>& g) {
   for (std::size_t i = 0; i < g.size(); ++i)
     if (!std::isfinite(g[i]))
@@ -65,9 +94,13 @@ void add_validate_command(CLI::App& app, int& result) {
   cmd->add_option("MODEL", opts->model, "model file (.yaml, .yml or .urdf)")->required();
   cmd->add_option("--subject", opts->subject, "subject to scale a YAML model for (default: the file's)");
   cmd->add_option("--gravity", opts->gravity, "gravity X Y Z in m/s^2, world frame")->expected(3);
+  add_inertia_option(*cmd, opts->inertia);
+  add_snap_angles_option(*cmd, opts->snap_angles);
   cmd->callback([opts, &result]() {
     LoadOptions load;
     load.subject = opts->subject;
+    load.validation = validation_options(opts->inertia);
+    apply_snap_angles(opts->snap_angles, load);
     try {
       if (!opts->gravity.empty()) load.gravity = finite_gravity(opts->gravity);
       print_summary(load_model(opts->model, load));

@@ -2,9 +2,11 @@
 
 #include "differentiate.hpp"
 #include "joint_frames.hpp"
+#include "model_io.hpp"
 
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -16,13 +18,6 @@ namespace {
 
 std::vector<ex> as_ex(const std::vector<GiNaC::realsymbol>& symbols) { return {symbols.begin(), symbols.end()}; }
 
-// column j of the row-major n x n matrix a
-std::vector<ex> column(const std::vector<ex>& a, std::size_t n, std::size_t j) {
-  std::vector<ex> c(n);
-  for (std::size_t i = 0; i < n; ++i) c[i] = a[i * n + j];
-  return c;
-}
-
 }  // namespace
 
 InverseDynamicsPartials inverse_dynamics_partials(const SymModel& sm, const Dynamics& d, Program& program) {
@@ -33,12 +28,10 @@ ForwardDynamicsPartials forward_dynamics_partials(const SymModel& sm, const Dyna
                                                   const InverseDynamicsPartials& partials, const std::vector<ex>& tau,
                                                   Program& program) {
   const auto n = static_cast<std::size_t>(sm.dof());
-  const LtdlFactor factor(sm, d.mass_matrix, program);
+  ForwardDynamicsPartials r{LtdlFactor(sm, d.mass_matrix, program), {}, {}, {}};
   std::vector<ex> b(n);
   for (std::size_t k = 0; k < n; ++k) b[k] = tau[k] - d.bias[k];
-  ForwardDynamicsPartials r;
-  r.qdd = factor.solve(b, program);
-  r.pivot = factor.pivot();
+  r.qdd = r.factor.solve(b, program);
 
   // the partials of tau at qdd = FD(q, qd, tau)
   GiNaC::exmap at_solution;
@@ -46,31 +39,13 @@ ForwardDynamicsPartials forward_dynamics_partials(const SymModel& sm, const Dyna
   std::vector<ex> both = partials.dtau_dq;
   both.insert(both.end(), partials.dtau_dqd.begin(), partials.dtau_dqd.end());
   both = substitute(program, both, at_solution);
-
-  r.dqdd_dq.assign(n * n, ex(0));
-  r.dqdd_dqd.assign(n * n, ex(0));
-  r.dqdd_dtau.assign(n * n, ex(0));
-  for (std::size_t j = 0; j < n; ++j) {
-    std::vector<ex> dq = column(both, n, j), dqd = column(std::vector<ex>(both.begin() + static_cast<long>(n * n), both.end()), n, j);
-    std::vector<ex> unit(n, ex(0));
-    unit[j] = 1;
-    for (ex& e : dq) e = -e;
-    for (ex& e : dqd) e = -e;
-    const std::vector<ex> xq = factor.solve(dq, program), xqd = factor.solve(dqd, program), xt = factor.solve(unit, program);
-    for (std::size_t i = 0; i < n; ++i) {
-      r.dqdd_dq[i * n + j] = xq[i];
-      r.dqdd_dqd[i * n + j] = xqd[i];
-      r.dqdd_dtau[i * n + j] = xt[i];
-    }
-  }
+  r.dtau_dq.assign(both.begin(), both.begin() + static_cast<std::ptrdiff_t>(n * n));
+  r.dtau_dqd.assign(both.begin() + static_cast<std::ptrdiff_t>(n * n), both.end());
   return r;
 }
 
 std::vector<std::size_t> moving_bodies(const Model& model) {
-  std::vector<bool> moves(model.bodies.size(), false);
-  // joints come parents first: a body moves if its joint is movable or its parent moves
-  for (const Joint& joint : model.joints)
-    moves[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0 || moves[static_cast<std::size_t>(joint.parent)];
+  const std::vector<bool> moves = moving_body_mask(model);
   std::vector<std::size_t> r;
   for (std::size_t b = 0; b < moves.size(); ++b)
     if (moves[b]) r.push_back(b);

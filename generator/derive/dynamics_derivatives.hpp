@@ -26,19 +26,19 @@ struct InverseDynamicsPartials {
 
 InverseDynamicsPartials inverse_dynamics_partials(const SymModel& model, const Dynamics& dynamics, Program& program);
 
-/// The forward dynamics and its derivatives at qdd = FD(q, qd, tau); row-major n*n.
+/// What the forward dynamics' derivatives are computed from, at qdd = FD(q, qd, tau):
+/// differentiating \f$\tau(q, \dot q, \ddot q(q, \dot q, \tau)) = \tau\f$ gives
+/// \f$\partial\ddot q/\partial x = -M^{-1}\,\partial\tau/\partial x\f$ for x = q, qd and
+/// \f$\partial\ddot q/\partial\tau = M^{-1}\f$, so one factorisation of M serves the
+/// forward dynamics and 3n solves (the emitted code does them as row operations on
+/// all 3n columns at once).
 struct ForwardDynamicsPartials {
-  std::vector<GiNaC::ex> qdd;        ///< n
-  std::vector<GiNaC::ex> dqdd_dq;    ///< \f$-M^{-1}\,\partial\tau/\partial q\f$ at qdd = FD
-  std::vector<GiNaC::ex> dqdd_dqd;   ///< \f$-M^{-1}\,\partial\tau/\partial\dot q\f$ at qdd = FD
-  std::vector<GiNaC::ex> dqdd_dtau;  ///< \f$M^{-1}\f$
-  std::vector<GiNaC::ex> pivot;      ///< D of M = L^T D L, n
+  LtdlFactor factor;                ///< M = L^T D L
+  std::vector<GiNaC::ex> qdd;       ///< n
+  std::vector<GiNaC::ex> dtau_dq;   ///< the partials of tau at qdd = FD, row-major n*n
+  std::vector<GiNaC::ex> dtau_dqd;
 };
 
-/// \brief Differentiating \f$\tau(q, \dot q, \ddot q(q, \dot q, \tau)) = \tau\f$ gives
-/// \f$\partial\ddot q/\partial x = -M^{-1}\,\partial\tau/\partial x\f$ for x = q, qd and
-/// \f$\partial\ddot q/\partial\tau = M^{-1}\f$: one factorisation of M and 3n solves of it
-/// (the unit columns of the last touch only their ancestors).
 /// \param partials: of the inverse dynamics, over the symbols model.qdd (replaced by the solve)
 /// \param tau: the joint-force symbols, n
 ForwardDynamicsPartials forward_dynamics_partials(const SymModel& model, const Dynamics& dynamics,

@@ -39,6 +39,9 @@ class LtdlFactor {
   std::vector<GiNaC::ex> solve(const std::vector<GiNaC::ex>& b, Program& program) const;
 
   const std::vector<GiNaC::ex>& pivot() const { return d_; }
+  const std::vector<GiNaC::ex>& inverse_pivot() const { return inv_d_; }
+  /// \f$L_{ki}\f$ for i an ancestor coordinate of k
+  const GiNaC::ex& l(std::size_t k, std::size_t i) const { return l_.at({k, i}); }
 
  private:
   std::size_t n_;

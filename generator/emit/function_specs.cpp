@@ -164,29 +164,41 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                    {"q", "qd", "tau"}, "qdd (kDof) and dqdd_dq, dqdd_dqd, dqdd_dtau (kDof x kDof each); all NaN when a pivot of M is not positive",
                    "r", {}, {}};
   fdd.result_struct = "ForwardDynamicsDerivatives";
+  const CoordinateTree tree = coordinate_tree(sm.model());
+  fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                         {"ROW_STARTS", int_list(tree.row_start)},
+                         {"ROWS", int_list(tree.row)},
+                         {"PACKED", std::to_string(tree.row.size())}};
+  fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
   if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
-    const CoordinateTree tree = coordinate_tree(sm.model());
-    fdd.brief += "\n/// The factorisation and the solves run as loops over the tree, as in forward_dynamics.";
+    fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
     fdd.template_file = "forward_dynamics_derivatives_loop.in";
     fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
-    fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                           {"ROW_STARTS", int_list(tree.row_start)},
-                           {"ROWS", int_list(tree.row)},
-                           {"PACKED", std::to_string(tree.row.size())}};
     fdd.template_inputs = {"q", "qd", "tau"};
-    fdd.template_ops = ltdl_loop_ops(tree);
-    fdd.template_ops += ltdl_solve_loop_ops(tree, 3L * n);
+    fdd.template_ops += ltdl_loop_ops(tree);
     fdd.calls = {"inverse_dynamics_derivatives"};
   } else {
+    fdd.brief += "\n/// The factorisation, the forward dynamics and the partials straight-line, then the 3n\n"
+                 "/// solves as row operations over the tree.";
     std::vector<GiNaC::ex> tau;
     for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
     const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, id, tau, program);
     fdd.template_file = "forward_dynamics_derivatives.in";
-    fdd.fields = {{"qdd", vector_shape(n), fd.qdd},
-                  {"dqdd_dq", matrix_shape(n), fd.dqdd_dq},
-                  {"dqdd_dqd", matrix_shape(n), fd.dqdd_dqd},
-                  {"dqdd_dtau", matrix_shape(n), fd.dqdd_dtau}};
-    for (int k = 0; k < n; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.pivot[static_cast<std::size_t>(k)]});
+    fdd.fields = {{"qdd", vector_shape(n), fd.qdd}};
+    const auto un = static_cast<std::size_t>(n);
+    for (std::size_t k = 0; k < un; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.factor.pivot()[k]});
+    // in tree order: L's packed rows (off the diagonal), D^-1 and the right-hand sides' rows
+    for (std::size_t a = 0; a < un; ++a) {
+      const auto ka = static_cast<std::size_t>(tree.coordinate[a]);
+      for (auto t = static_cast<std::size_t>(tree.row_start[a]) + 1; t < static_cast<std::size_t>(tree.row_start[a + 1]); ++t)
+        fdd.extra.push_back({fmt::format("m[{}]", t), fd.factor.l(ka, static_cast<std::size_t>(tree.coordinate[static_cast<std::size_t>(tree.row[t])]))});
+      fdd.extra.push_back({fmt::format("inv_d[{}]", a), fd.factor.inverse_pivot()[ka]});
+      for (std::size_t j = 0; j < un; ++j) {
+        if (!fd.dtau_dq[ka * un + j].is_zero()) fdd.extra.push_back({fmt::format("y({}, {})", a, j), -fd.dtau_dq[ka * un + j]});
+        if (!fd.dtau_dqd[ka * un + j].is_zero())
+          fdd.extra.push_back({fmt::format("y({}, {})", a, un + j), -fd.dtau_dqd[ka * un + j]});
+      }
+    }
   }
   specs.push_back(std::move(fdd));
 

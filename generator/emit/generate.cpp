@@ -233,12 +233,11 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
                            : spec.shape.per_body       ? "array_function.in"
                                                        : "function.in";
   if (!spec.result_struct.empty()) {
-    // a struct of matrices: every member zeroed first; NaN in all of them where the template says so
+    // a struct of matrices: the members the body writes zeroed first; NaN in all of them where the template says so
     std::string zero, nan;
-    for (const std::string& member : struct_members(spec.result_struct)) {
-      zero += fmt::format("  {}.{}.setZero();\n", spec.result, member);
+    for (const Field& f : spec.fields) zero += fmt::format("  {}.{}.setZero();\n", spec.result, f.name);
+    for (const std::string& member : struct_members(spec.result_struct))
       nan += fmt::format("      {}.{}.setConstant(nan);\n", spec.result, member);
-    }
     values.emplace("RETURN_TYPE", fmt::format("{}<{}>", spec.result_struct, sig.scalar));
     values.emplace("RESULT_TYPE", fmt::format("{}<S>", spec.result_struct));
     if (file == "struct_function.in") values.emplace("PRE", spec.pre);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <functional>
 #include <queue>
 #include <unordered_map>
@@ -42,7 +43,112 @@ std::unordered_map<std::string, int> index_names(const RawModel& raw) {
 
 }  // namespace
 
-Model build_model(const RawModel& raw) {
+namespace {
+
+// the chain of one-coordinate joints of a floating or planar joint (MultiDof)
+void write_out(const RawJoint& multi, const std::string& file, std::vector<RawJoint>& joints, std::vector<RawBody>& bodies,
+               std::vector<std::string>& names) {
+  struct Step {
+    const char* suffix;
+    JointType type;
+    Eigen::Vector3d axis;
+  };
+  std::vector<Step> steps;
+  const auto unit = [](int i) { return Eigen::Vector3d::Unit(i); };
+  if (multi.multi == MultiDof::kFloating) {
+    steps = {{"_tx", JointType::kPrismatic, unit(0)}, {"_ty", JointType::kPrismatic, unit(1)},
+             {"_tz", JointType::kPrismatic, unit(2)}, {"_rx", JointType::kRevolute, unit(0)},
+             {"_ry", JointType::kRevolute, unit(1)},  {"_rz", JointType::kRevolute, unit(2)}};
+  } else {
+    const Eigen::Vector3d& a = multi.joint.axis;
+    int normal = -1;
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(std::abs(a[i]) - 1.0) < 1e-12) normal = i;
+    if (normal < 0)
+      throw ModelError(file, multi.line, SourceMap::joint_element(multi.joint.name),
+                       "a planar joint's axis must be the parent's x, y or z axis (either sign)");
+    static const char* const kT[3] = {"_tx", "_ty", "_tz"};
+    static const char* const kR[3] = {"_rx", "_ry", "_rz"};
+    for (int i = 0; i < 3; ++i)
+      if (i != normal) steps.push_back({kT[i], JointType::kPrismatic, unit(i)});
+    steps.push_back({kR[normal], JointType::kRevolute, a});
+  }
+  std::string parent = "";
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    RawJoint j;
+    j.line = multi.line;
+    j.joint.name = multi.joint.name + steps[k].suffix;
+    j.joint.type = steps[k].type;
+    j.joint.axis = steps[k].axis;
+    if (k == 0) {
+      j.joint.origin_xyz = multi.joint.origin_xyz;
+      j.joint.origin_rpy = multi.joint.origin_rpy;
+    }
+    j.parent = k == 0 ? multi.parent : parent;
+    if (k + 1 == steps.size()) {
+      j.child = multi.child;
+    } else {
+      RawBody b;  // massless, no inertia
+      b.line = multi.line;
+      b.body.name = multi.joint.name + steps[k].suffix + "_frame";
+      bodies.push_back(b);
+      j.child = b.body.name;
+      parent = b.body.name;
+    }
+    names.push_back(j.joint.name);
+    joints.push_back(j);
+  }
+}
+
+// the model with every MultiDof joint written out, in place, and a declared coordinate
+// order that names one expanded into its coordinates
+RawModel write_out_multi_dof(const RawModel& raw) {
+  RawModel out = raw;
+  out.joints.clear();
+  std::unordered_map<std::string, std::vector<std::string>> expanded;
+  for (const RawJoint& j : raw.joints) {
+    if (j.multi == MultiDof::kNone) {
+      out.joints.push_back(j);
+      continue;
+    }
+    std::vector<std::string> names;
+    write_out(j, raw.file, out.joints, out.bodies, names);
+    expanded.emplace(j.joint.name, names);
+  }
+  if (out.coordinates && !expanded.empty()) {
+    std::vector<RawCoordinate> coordinates;
+    for (const RawCoordinate& c : *out.coordinates) {
+      const auto it = expanded.find(c.joint);
+      if (it == expanded.end()) {
+        coordinates.push_back(c);
+        continue;
+      }
+      for (const std::string& name : it->second) coordinates.push_back({name, c.line});
+    }
+    out.coordinates = coordinates;
+  }
+  return out;
+}
+
+}  // namespace
+
+int snap_right_angles(RawModel& raw, double tolerance) {
+  int snapped = 0;
+  for (RawJoint& j : raw.joints)
+    for (int k = 0; k < 3; ++k) {
+      double& a = j.joint.origin_rpy[k];
+      const double quarter = std::round(a / (0.5 * M_PI));
+      const double right = quarter * (0.5 * M_PI);
+      if (a != right && std::abs(a - right) <= tolerance) {
+        a = right;
+        ++snapped;
+      }
+    }
+  return snapped;
+}
+
+Model build_model(const RawModel& given, const ValidationOptions& options) {
+  const RawModel raw = write_out_multi_dof(given);
   if (raw.bodies.empty()) throw ModelError(raw.file, 0, "", "the model has no bodies");
   if (raw.bodies.size() > kMaxBodies || raw.joints.size() > kMaxBodies)
     throw ModelError(raw.file, 0, "",
@@ -175,7 +281,7 @@ Model build_model(const RawModel& raw) {
     }
   }
 
-  validate_model(model, source);
+  validate_model(model, source, options);
   return model;
 }
 

@@ -35,8 +35,21 @@ struct RawBody {
   int line = 0;
 };
 
+/// A joint of several degrees of freedom, written out by build_model as a chain of
+/// one-coordinate joints between massless bodies (every function, Kane's form, the
+/// planners and the constraint solvers then work unchanged):
+/// - kFloating (URDF floating, YAML free): translations along the parent's x, y, z (after
+///   the joint origin), then body-fixed rotations about x, y', z'' (R = Rx Ry Rz);
+///   coordinates <joint>_tx, _ty, _tz, _rx, _ry, _rz; singular where ry = +-90 deg
+///   (rx and rz then turn about one axis).
+/// - kPlanar (URDF planar, YAML free2d): the axis (x, y or z of the parent, either
+///   sign) is the plane's normal; translations along the other two parent axes in
+///   x, y, z order, then the rotation about the axis: for a y axis <joint>_tx, _tz, _ry.
+enum class MultiDof { kNone, kFloating, kPlanar };
+
 struct RawJoint {
   Joint joint;  ///< parent, child and coordinate are filled in by build_model
+  MultiDof multi = MultiDof::kNone;  ///< when set, joint.type is kFixed until written out
   std::string parent;
   std::string child;
   int line = 0;
@@ -60,13 +73,17 @@ struct RawModel {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
 };
 
+/// Sets every joint-origin rpy angle within `tolerance` (rad) of a multiple of pi/2 to
+/// that multiple; returns how many were changed (those already exact are not counted).
+int snap_right_angles(RawModel& raw, double tolerance);
+
 /// Resolves names and topology, orders joints topologically (document order
 /// wherever that is already topological), puts the root first and the other
 /// bodies in the order of their joints, then runs validate_model.
 /// Throws ModelError with file, line and element.
-Model build_model(const RawModel& raw);
+Model build_model(const RawModel& raw, const ValidationOptions& options = {});
 
 /// validate_model with source lines for the messages.
-void validate_model(const Model& model, const SourceMap& source);
+void validate_model(const Model& model, const SourceMap& source, const ValidationOptions& options = {});
 
 }  // namespace mbgen

@@ -109,9 +109,9 @@ class UrdfReader {
     if (t == "revolute" || t == "continuous") raw.joint.type = JointType::kRevolute;
     else if (t == "prismatic") raw.joint.type = JointType::kPrismatic;
     else if (t == "fixed") raw.joint.type = JointType::kFixed;
-    else if (t == "floating" || t == "planar")
-      fail(e, el, fmt::format("joint type '{}' is not supported (revolute, continuous, prismatic, fixed)", t));
-    else fail(e, el, fmt::format("unknown joint type '{}'", t));
+    else if (t == "floating") raw.multi = MultiDof::kFloating;
+    else if (t == "planar") raw.multi = MultiDof::kPlanar;
+    else fail(e, el, fmt::format("unknown joint type '{}' (revolute, continuous, prismatic, fixed, floating, planar)", t));
     auto link_of = [&](const char* tag) -> std::string {
       const tinyxml2::XMLElement* c = single_child(e, tag, el);
       if (!c) fail(e, el, fmt::format("missing <{}>", tag));
@@ -122,7 +122,8 @@ class UrdfReader {
     raw.parent = link_of("parent");
     raw.child = link_of("child");
     origin(e, el, raw.joint.origin_xyz, raw.joint.origin_rpy);
-    if (raw.joint.type == JointType::kFixed) return raw;  // an axis means nothing there
+    if (raw.multi == MultiDof::kFloating) return raw;     // six coordinates along the parent's axes
+    if (raw.joint.type == JointType::kFixed && raw.multi == MultiDof::kNone) return raw;  // an axis means nothing there
     raw.joint.axis = Eigen::Vector3d::UnitX();             // URDF default
     if (const tinyxml2::XMLElement* a = single_child(e, "axis", el)) {
       const Eigen::Vector3d axis = vec3(a, "xyz", Eigen::Vector3d::UnitX(), el);
@@ -165,7 +166,13 @@ Model load_urdf_model_text(const std::string& text, const std::string& path, con
     else if (tag == "joint") raw.joints.push_back(reader.joint(e));
   }
   if (options.gravity) raw.gravity = *options.gravity;
-  return build_model(raw);
+  if (options.snap_angles > 0.0) {
+    const int snapped = snap_right_angles(raw, options.snap_angles);
+    if (options.note)
+      options.note(fmt::format("{}: {} joint-origin angle{} snapped to a multiple of 90 deg (--snap-angles {:g})", path,
+                               snapped, snapped == 1 ? "" : "s", options.snap_angles));
+  }
+  return build_model(raw, options.validation);
 }
 
 }  // namespace mbgen

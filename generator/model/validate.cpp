@@ -3,11 +3,19 @@
 
 #include <fmt/format.h>
 
+#include <mbgen/rnea.hpp>
+
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <random>
 #include <unordered_set>
+#include <utility>
 
 namespace mbgen {
 
@@ -31,30 +39,60 @@ bool all_sane(const Eigen::MatrixBase<Derived>& m) {
 
 const char* kValueRule = "must be finite and at most 1e9 in magnitude";
 
-void check_inertia(const Body& b, const std::string& file, int line, const std::string& el) {
+// What is wrong with a moving body's inertia tensor, or nothing. A zero tensor with a
+// positive mass is a point mass: valid on a body welded to its parent (a fixed child),
+// which adds only mass and first moment to the rigid body it is welded to.
+std::optional<std::string> inertia_problem(const Body& b, bool fixed_child) {
   const Eigen::Matrix3d& inertia = b.inertia;
   const double scale = inertia.cwiseAbs().maxCoeff();
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > kSymmetryTol * scale)
-    throw ModelError(file, line, el, "inertia tensor is not symmetric");
+    return "inertia tensor is not symmetric";
   if (b.mass == 0.0) {
-    if (scale != 0.0)
-      throw ModelError(file, line, el, "zero mass with a nonzero inertia tensor");
-    return;
+    if (scale != 0.0) return "zero mass with a nonzero inertia tensor";
+    return std::nullopt;
   }
-  if (scale == 0.0)
-    throw ModelError(file, line, el, "inertia tensor is zero although the mass is positive");
+  if (scale == 0.0) {
+    if (fixed_child) return std::nullopt;
+    return "inertia tensor is zero although the mass is positive (a point mass is accepted on a body welded "
+           "to its parent by a fixed joint)";
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (inertia + inertia.transpose()),
                                                      Eigen::EigenvaluesOnly);
   const Eigen::Vector3d p = eig.eigenvalues();  // ascending
   if (!(p(0) > 0.0))
-    throw ModelError(file, line, el,
-                     fmt::format("inertia tensor is not positive definite (principal moments {:g}, {:g}, {:g})",
-                                 p(0), p(1), p(2)));
+    return fmt::format("inertia tensor is not positive definite (principal moments {:g}, {:g}, {:g})", p(0), p(1),
+                       p(2));
   if (p(0) + p(1) < p(2) * (1.0 - kTriangleTol))
-    throw ModelError(file, line, el,
-                     fmt::format("principal moments {:g}, {:g}, {:g} violate the triangle inequality "
-                                 "(the two smaller must sum to at least the largest)",
-                                 p(0), p(1), p(2)));
+    return fmt::format("principal moments {:g}, {:g}, {:g} violate the triangle inequality "
+                       "(the two smaller must sum to at least the largest)",
+                       p(0), p(1), p(2));
+  return std::nullopt;
+}
+
+// With tensors accepted that no rigid body has, M(q) can lose definiteness. It is
+// checked by an L L^T factorisation at q = 0 and at 16 seeded configurations
+// (hinges in [-pi, pi], slides in [-1, 1] m): a model that fails is refused; one that
+// passes may still have configurations where M is not positive definite, and there the
+// generated forward_dynamics returns NaN (mbgen::forward_dynamics reports a status).
+void check_mass_matrix_definite(const Model& model, const std::string& file) {
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int sample = 0; sample <= 16; ++sample) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
+    if (sample > 0)
+      for (int k = 0; k < model.dof(); ++k)
+        q[k] = unit(rng) * (model.coordinate_joint(k).type == JointType::kRevolute ? M_PI : 1.0);
+    const Eigen::MatrixXd m = mass_matrix(model, q);
+    const Eigen::LLT<Eigen::MatrixXd> llt(m);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
+    const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
+    if (llt.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 1e-12 * largest))
+      throw ModelError(file, 0, "",
+                       fmt::format("with the inertia tensors accepted by --inertia lenient the mass matrix is not "
+                                   "positive definite (smallest eigenvalue {:g} of largest {:g} at q = [{:.4g}]): "
+                                   "correct the tensors listed above",
+                                   eig.eigenvalues().minCoeff(), largest, fmt::join(q, ", ")));
+  }
 }
 
 void check_structure(const Model& model, const SourceMap& src) {
@@ -114,7 +152,7 @@ void check_structure(const Model& model, const SourceMap& src) {
   }
 }
 
-void check_physics(const Model& model, const SourceMap& src) {
+void check_physics(const Model& model, const SourceMap& src, const ValidationOptions& options) {
   const std::string& file = src.file;
   if (!all_sane(model.gravity)) throw ModelError(file, 0, "gravity", kValueRule);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
@@ -124,8 +162,32 @@ void check_physics(const Model& model, const SourceMap& src) {
     if (!finite_and_sane(b.mass) || !all_sane(b.com) || !all_sane(b.inertia))
       throw ModelError(file, line, el, std::string("mass, centre of mass and inertia ") + kValueRule);
     if (b.mass < 0.0) throw ModelError(file, line, el, fmt::format("negative mass {:g} kg", b.mass));
-    check_inertia(b, file, line, el);
   }
+
+  // inertia tensors of the bodies that move, every problem listed at once
+  const std::vector<bool> moving = moving_body_mask(model);
+  std::vector<std::pair<std::size_t, std::string>> problems;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    if (!moving[i]) continue;
+    const Body& b = model.bodies[i];
+    const bool fixed_child = model.joints[static_cast<std::size_t>(b.parent_joint)].type == JointType::kFixed;
+    if (std::optional<std::string> p = inertia_problem(b, fixed_child)) problems.emplace_back(i, *p);
+  }
+  const auto where = [&](const std::pair<std::size_t, std::string>& p) {
+    return std::string(ModelError(file, src.body_line(p.first), src.body_element(model.bodies[p.first].name), p.second).what());
+  };
+  if (!problems.empty() && options.inertia == InertiaPolicy::kStrict) {
+    const std::pair<std::size_t, std::string>& first = problems.front();
+    std::string message = first.second;
+    if (problems.size() > 1) {
+      message += fmt::format("\n{} bodies in all have inertia tensors that no rigid body can have:", problems.size());
+      for (const auto& p : problems) message += "\n  " + where(p);
+    }
+    message += "\n(--inertia lenient accepts them with a warning each, if the mass matrix stays positive definite)";
+    throw ModelError(file, src.body_line(first.first), src.body_element(model.bodies[first.first].name), message);
+  }
+  for (const auto& p : problems)
+    if (options.warning) options.warning(where(p) + " (accepted: --inertia lenient)");
   for (std::size_t k = 0; k < model.joints.size(); ++k) {
     const Joint& j = model.joints[k];
     const int line = src.joint_line(k);
@@ -153,19 +215,29 @@ void check_physics(const Model& model, const SourceMap& src) {
                                    "so the mass matrix is singular)",
                                    j.name));
   }
+  if (!problems.empty()) check_mass_matrix_definite(model, file);
 }
 
 }  // namespace
 
-void validate_model(const Model& model, const SourceMap& source) {
+void validate_model(const Model& model, const SourceMap& source, const ValidationOptions& options) {
   check_structure(model, source);
-  check_physics(model, source);
+  check_physics(model, source, options);
 }
 
-void validate_model(const Model& model) {
+void validate_model(const Model& model, const ValidationOptions& options) {
   SourceMap source;
   source.file = model.source_path.empty() ? model.name : model.source_path;
-  validate_model(model, source);
+  validate_model(model, source, options);
+}
+
+std::vector<bool> moving_body_mask(const Model& model) {
+  std::vector<bool> moves(model.bodies.size(), false);
+  // joints come parents first: a body moves if its joint is movable or its parent moves
+  for (const Joint& joint : model.joints)
+    moves[static_cast<std::size_t>(joint.child)] =
+        joint.type != JointType::kFixed || moves[static_cast<std::size_t>(joint.parent)];
+  return moves;
 }
 
 }  // namespace mbgen

@@ -246,11 +246,19 @@ class YamlModelReader {
     if (type == "revolute" || type == "continuous") j.type = JointType::kRevolute;
     else if (type == "prismatic") j.type = JointType::kPrismatic;
     else if (type == "fixed") j.type = JointType::kFixed;
-    else r_.fail(n["type"], el, fmt::format("unknown joint type '{}' (revolute, prismatic, fixed)", type));
+    else if (type == "free") raw.multi = MultiDof::kFloating;
+    else if (type == "free2d") raw.multi = MultiDof::kPlanar;
+    else r_.fail(n["type"], el, fmt::format("unknown joint type '{}' (revolute, prismatic, fixed, free, free2d)", type));
     raw.parent = r_.text(n, "parent", el);
     raw.child = r_.text(n, "child", el);
-    if (n["axis"].IsDefined()) j.axis = unit(n["axis"], el, "axis");
-    else if (j.type != JointType::kFixed) r_.fail(n, el, "a movable joint needs an 'axis'");
+    if (n["axis"].IsDefined()) {
+      if (raw.multi == MultiDof::kFloating) r_.fail(n["axis"], el, "a free joint has no axis (it moves along x, y, z)");
+      j.axis = unit(n["axis"], el, "axis");
+    } else if (raw.multi == MultiDof::kPlanar) {
+      j.axis = Eigen::Vector3d::UnitY();  // the sagittal plane x-z of mbgen's planar models
+    } else if (j.type != JointType::kFixed && raw.multi == MultiDof::kNone) {
+      r_.fail(n, el, "a movable joint needs an 'axis'");
+    }
     if (n["origin"].IsDefined()) read_origin(n["origin"], el, raw.parent, j);
     return raw;
   }
@@ -282,7 +290,13 @@ Model load_yaml_model_text(const std::string& text, const std::string& path, con
   } catch (const YAML::Exception& e) {
     throw ModelError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML structure: " + e.msg);
   }
-  return build_model(raw);
+  if (options.snap_angles > 0.0) {
+    const int snapped = snap_right_angles(raw, options.snap_angles);
+    if (options.note)
+      options.note(fmt::format("{}: {} joint-origin angle{} snapped to a multiple of 90 deg (--snap-angles {:g})", path,
+                               snapped, snapped == 1 ? "" : "s", options.snap_angles));
+  }
+  return build_model(raw, options.validation);
 }
 
 }  // namespace mbgen

@@ -1,5 +1,7 @@
 #include "sym_model.hpp"
 
+#include "model_io.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -51,8 +53,16 @@ SymModel::SymModel(const Model& model, ParamMode mode, bool float_constants)
     qd.emplace_back("qd[" + std::to_string(k) + "]", "qd_{" + name + "}");
     qdd.emplace_back("qdd[" + std::to_string(k) + "]", "qdd_{" + name + "}");
   }
+  // bodies that cannot move enter no equation of the fixed-base dynamics: without mass
+  // and inertia here (which validation does not check) they are not even parameters;
+  // their CoM stays for the kinematics functions
+  const std::vector<bool> moving = moving_body_mask(model);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const Body& b = model.bodies[i];
+    Body b = model.bodies[i];
+    if (!moving[i]) {
+      b.mass = 0.0;
+      b.inertia.setZero();
+    }
     SymBody s;
     s.mass = param(b.mass, fmt::format("p.mass[{}]", i));
     for (int k = 0; k < 3; ++k) s.com[k] = param(b.com[k], fmt::format("p.com[{}][{}]", i, k));

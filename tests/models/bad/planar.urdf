@@ -1,4 +1,5 @@
 <?xml version="1.0"?>
+<!-- a planar joint's axis (the plane's normal) must be x, y or z -->
 <robot name="bad">
   <link name="base"/>
   <link name="a">
@@ -6,6 +7,6 @@
   </link>
   <joint name="j1" type="planar">  <!-- error -->
     <parent link="base"/><child link="a"/>
-    <axis xyz="0 0 1"/>
+    <axis xyz="0 0.6 0.8"/>
   </joint>
 </robot>
