@@ -19,6 +19,8 @@
 //   com_accelerations: 12 add, 28 mul, 0 div, 4 trig, 0 sqrt
 //   com_jacobians: 6 add, 8 mul, 0 div, 4 trig, 0 sqrt
 //   angular_jacobians: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
+//   inverse_dynamics_directional: 22 add, 39 mul, 0 div, 4 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 17 add, 25 mul, 0 div, 4 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 20 add, 45 mul, 0 div, 4 trig, 0 sqrt
 //   forward_dynamics_derivatives: 45 add, 91 mul, 1 div, 4 trig, 0 sqrt
 //   regressor: 11 add, 15 mul, 0 div, 4 trig, 0 sqrt

@@ -19,6 +19,8 @@
 //   com_accelerations: 177 add, 350 mul, 0 div, 6 trig, 0 sqrt
 //   com_jacobians: 98 add, 166 mul, 0 div, 6 trig, 0 sqrt
 //   angular_jacobians: 10 add, 22 mul, 0 div, 4 trig, 0 sqrt
+//   inverse_dynamics_directional: 463 add, 726 mul, 0 div, 4 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 256 add, 390 mul, 0 div, 4 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 1043 add, 1591 mul, 0 div, 4 trig, 0 sqrt
 //   forward_dynamics_derivatives: 1467 add, 2143 mul, 3 div, 4 trig, 0 sqrt
 //   regressor: 408 add, 717 mul, 0 div, 4 trig, 0 sqrt

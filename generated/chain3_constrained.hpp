@@ -19,6 +19,8 @@
 //   com_accelerations: 24 add, 54 mul, 0 div, 6 trig, 0 sqrt
 //   com_jacobians: 16 add, 18 mul, 0 div, 6 trig, 0 sqrt
 //   angular_jacobians: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
+//   inverse_dynamics_directional: 53 add, 83 mul, 0 div, 6 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 35 add, 51 mul, 0 div, 6 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 76 add, 148 mul, 0 div, 6 trig, 0 sqrt
 //   forward_dynamics_derivatives: 168 add, 293 mul, 2 div, 6 trig, 0 sqrt
 //   regressor: 29 add, 47 mul, 0 div, 6 trig, 0 sqrt

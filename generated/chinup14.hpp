@@ -19,6 +19,8 @@
 //   com_accelerations: 128 add, 236 mul, 0 div, 24 trig, 0 sqrt
 //   com_jacobians: 186 add, 86 mul, 0 div, 24 trig, 0 sqrt
 //   angular_jacobians: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
+//   inverse_dynamics_directional: 349 add, 476 mul, 0 div, 24 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 208 add, 269 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 1339 add, 2131 mul, 0 div, 24 trig, 0 sqrt
 //   forward_dynamics_derivatives: 8317 add, 10085 mul, 11 div, 24 trig, 0 sqrt
 //   regressor: 445 add, 723 mul, 0 div, 24 trig, 0 sqrt

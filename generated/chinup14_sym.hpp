@@ -19,6 +19,8 @@
 //   com_accelerations: 136 add, 228 mul, 0 div, 24 trig, 0 sqrt
 //   com_jacobians: 190 add, 90 mul, 0 div, 24 trig, 0 sqrt
 //   angular_jacobians: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
+//   inverse_dynamics_directional: 378 add, 525 mul, 0 div, 24 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 212 add, 275 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 1459 add, 2090 mul, 0 div, 24 trig, 0 sqrt
 //   forward_dynamics_derivatives: 8483 add, 9953 mul, 14 div, 24 trig, 0 sqrt
 //   regressor: 449 add, 728 mul, 0 div, 24 trig, 0 sqrt

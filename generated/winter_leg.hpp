@@ -19,6 +19,8 @@
 //   com_accelerations: 54 add, 92 mul, 0 div, 6 trig, 0 sqrt
 //   com_jacobians: 44 add, 22 mul, 0 div, 6 trig, 0 sqrt
 //   angular_jacobians: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
+//   inverse_dynamics_directional: 121 add, 170 mul, 0 div, 6 trig, 0 sqrt
+//   inverse_dynamics_from_parameters: 102 add, 128 mul, 0 div, 6 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 237 add, 364 mul, 0 div, 6 trig, 0 sqrt
 //   forward_dynamics_derivatives: 2455 add, 2905 mul, 9 div, 6 trig, 0 sqrt
 //   regressor: 107 add, 149 mul, 0 div, 6 trig, 0 sqrt

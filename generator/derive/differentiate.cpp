@@ -19,14 +19,25 @@ struct Dependency {
 
 class Differentiator {
  public:
+  /// The Jacobian by `wrt`: input j has the unit rate in direction j.
   Differentiator(Program& program, const std::vector<ex>& wrt) : program_(program), n_(wrt.size()) {
     for (std::size_t j = 0; j < wrt.size(); ++j) {
-      if (!GiNaC::is_a<GiNaC::symbol>(wrt[j]))
-        throw std::invalid_argument("jacobian: a differentiation variable is not a symbol");
-      if (program.index_of(wrt[j]) >= 0)
-        throw std::invalid_argument("jacobian: cannot differentiate with respect to a temporary");
+      check_input(wrt[j]);
       if (!wrt_position_.emplace(wrt[j], static_cast<int>(j)).second)
         throw std::invalid_argument("jacobian: a differentiation variable is repeated");
+      std::vector<ex> unit(n_, ex(0));
+      unit[j] = 1;
+      seed_.push_back(unit);
+    }
+  }
+
+  /// One direction: each input of `seeds` has the given rate.
+  Differentiator(Program& program, const std::vector<std::pair<ex, ex>>& seeds) : program_(program), n_(1) {
+    for (const auto& [input, rate] : seeds) {
+      check_input(input);
+      if (!wrt_position_.emplace(input, static_cast<int>(seed_.size())).second)
+        throw std::invalid_argument("directional_derivative: an input is seeded twice");
+      seed_.push_back({rate});
     }
   }
 
@@ -56,8 +67,8 @@ class Differentiator {
         const Dependency& dep = deps[d];
         ex inner;
         if (dep.wrt_position >= 0) {
-          if (dep.wrt_position != static_cast<int>(j)) continue;
-          inner = 1;
+          inner = seed_[static_cast<std::size_t>(dep.wrt_position)][j];
+          if (inner.is_zero()) continue;
         } else {
           inner = derivatives_[static_cast<std::size_t>(dep.temp_index)][j];
           if (inner.is_zero()) continue;
@@ -78,6 +89,12 @@ class Differentiator {
   }
 
  private:
+  void check_input(const ex& x) const {
+    if (!GiNaC::is_a<GiNaC::symbol>(x)) throw std::invalid_argument("jacobian: a differentiation variable is not a symbol");
+    if (program_.index_of(x) >= 0)
+      throw std::invalid_argument("jacobian: cannot differentiate with respect to a temporary");
+  }
+
   /// The symbols of `e` that can depend on some x_j (the x_j themselves and
   /// temporaries with a derivative), in a fixed order: wrt order, then program order.
   std::vector<Dependency> dependencies(const ex& e) const {
@@ -102,6 +119,7 @@ class Differentiator {
   Program& program_;
   std::size_t n_;
   GiNaC::exhashmap<int> wrt_position_;
+  std::vector<std::vector<ex>> seed_;          // by input position: its rate in each direction
   std::vector<std::vector<ex>> derivatives_;  // by temporary; empty = zero for every x_j
 };
 
@@ -120,6 +138,19 @@ std::vector<ex> jacobian(Program& program, const std::vector<ex>& outputs, const
       j.insert(j.end(), row.begin(), row.end());
   }
   return j;
+}
+
+std::vector<ex> directional_derivative(Program& program, const std::vector<ex>& outputs,
+                                       const std::vector<std::pair<ex, ex>>& seeds) {
+  Differentiator d(program, seeds);
+  d.differentiate_temporaries(outputs);
+  std::vector<ex> r;
+  r.reserve(outputs.size());
+  for (const ex& y : outputs) {
+    const std::vector<ex> row = d.chain_rule(y);
+    r.push_back(row.empty() ? ex(0) : row[0]);
+  }
+  return r;
 }
 
 }  // namespace mbgen

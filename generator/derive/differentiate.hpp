@@ -13,6 +13,7 @@
 
 #include <ginac/ginac.h>
 
+#include <utility>
 #include <vector>
 
 namespace mbgen {
@@ -27,5 +28,13 @@ namespace mbgen {
 /// \throw std::invalid_argument if an entry of `wrt` is not a symbol, is a temporary or is repeated
 std::vector<GiNaC::ex> jacobian(Program& program, const std::vector<GiNaC::ex>& outputs,
                                 const std::vector<GiNaC::ex>& wrt);
+
+/// \brief Directional derivative \f$\dot y = \sum_i (\partial y/\partial x_i)\,\dot x_i\f$ (one
+/// forward-mode sweep), with the input rates \f$\dot x_i\f$ given as expressions (e.g. the
+/// symbols of a direction argument).
+/// \param seeds: (input symbol x_i, its rate), each input once; inputs not listed have rate 0
+/// \return ydot, one entry per output, over the temporaries of `program` and the seeds
+std::vector<GiNaC::ex> directional_derivative(Program& program, const std::vector<GiNaC::ex>& outputs,
+                                              const std::vector<std::pair<GiNaC::ex, GiNaC::ex>>& seeds);
 
 }  // namespace mbgen

@@ -52,41 +52,64 @@ std::vector<std::size_t> moving_bodies(const Model& model) {
   return r;
 }
 
-InertialRegressor inertial_regressor(const SymModel& sm, Program& program) {
+ParameterInverseDynamics parameter_inverse_dynamics(const SymModel& sm, Program& program) {
   const Model& model = sm.model();
-  InertialRegressor r;
+  ParameterInverseDynamics r;
   r.bodies = moving_bodies(model);
   const std::vector<OriginInertia> own = origin_inertia(sm);
 
   // every moving body's (m, h, I_O) as symbols, the others without mass
   std::vector<OriginInertia> bodies(model.bodies.size(), OriginInertia{ex(0), sym::zero3(), {sym::zero3(), sym::zero3(), sym::zero3()}});
-  std::vector<ex> symbols;
   for (const std::size_t b : r.bodies) {
     std::vector<ex> s;
-    for (int k = 0; k < kParametersPerBody; ++k) s.push_back(GiNaC::realsymbol(fmt::format("pi_{}_{}", b, k)));
+    for (int k = 0; k < kParametersPerBody; ++k) {
+      r.pi.emplace_back(fmt::format("pi[{}]", r.pi.size()));
+      s.push_back(r.pi.back());
+    }
     bodies[b] = {s[0], {s[1], s[2], s[3]}, {{{s[4], s[5], s[6]}, {s[5], s[7], s[8]}, {s[6], s[8], s[9]}}}};
-    symbols.insert(symbols.end(), s.begin(), s.end());
     const OriginInertia& o = own[b];
-    r.pi.insert(r.pi.end(), {o.mass, o.first_moment[0], o.first_moment[1], o.first_moment[2], o.inertia[0][0],
-                             o.inertia[0][1], o.inertia[0][2], o.inertia[1][1], o.inertia[1][2], o.inertia[2][2]});
+    r.pi_values.insert(r.pi_values.end(), {o.mass, o.first_moment[0], o.first_moment[1], o.first_moment[2], o.inertia[0][0],
+                                           o.inertia[0][1], o.inertia[0][2], o.inertia[1][1], o.inertia[1][2], o.inertia[2][2]});
   }
-  const std::vector<ex> tau = newton_euler(sm, joint_frames(sm, program), program, true, true, true, &bodies);
-  r.y = jacobian(program, tau, symbols);
+  r.tau = newton_euler(sm, joint_frames(sm, program), program, true, true, true, &bodies);
+  return r;
+}
+
+std::vector<ex> inertial_regressor(const ParameterInverseDynamics& id, Program& program) {
+  const std::vector<ex> symbols(id.pi.begin(), id.pi.end());
+  std::vector<ex> y = jacobian(program, id.tau, symbols);
 
   // tau is linear in the parameters, so no entry of Y may read them
   GiNaC::exset parameters(symbols.begin(), symbols.end());
-  const std::vector<bool> needed = program.needed_by(r.y);
+  const std::vector<bool> needed = program.needed_by(y);
   const auto reads_parameter = [&](const ex& e) {
     for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
       if (parameters.count(*it)) return true;
     return false;
   };
+  bool linear = true;
   for (std::size_t i = 0; i < needed.size(); ++i)
-    if (needed[i] && reads_parameter(program.temps()[i].definition))
-      throw std::logic_error("inertial_regressor: the Newton-Euler pass is not linear in the body parameters");
-  for (const ex& e : r.y)
-    if (reads_parameter(e)) throw std::logic_error("inertial_regressor: the Newton-Euler pass is not linear in the body parameters");
+    if (needed[i] && reads_parameter(program.temps()[i].definition)) linear = false;
+  for (const ex& e : y) linear = linear && !reads_parameter(e);
+  if (!linear) throw std::logic_error("inertial_regressor: the Newton-Euler pass is not linear in the body parameters");
+  return y;
+}
+
+InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& sm, const Dynamics& d, Program& program) {
+  InverseDynamicsDirectional r;
+  std::vector<std::pair<ex, ex>> seeds;
+  for (std::size_t k = 0; k < sm.q.size(); ++k) {
+    r.dq.emplace_back(fmt::format("dq[{}]", k));
+    r.dqd.emplace_back(fmt::format("dqd[{}]", k));
+  }
+  for (std::size_t k = 0; k < sm.q.size(); ++k) seeds.emplace_back(sm.q[k], r.dq[k]);
+  for (std::size_t k = 0; k < sm.q.size(); ++k) seeds.emplace_back(sm.qd[k], r.dqd[k]);
+  r.dtau = directional_derivative(program, d.inverse_dynamics, seeds);
   return r;
+}
+
+DerivativeForm derivative_form(const Model& model) {
+  return model.dof() <= kMaxUnrolledDerivativeDof ? DerivativeForm::kUnrolled : DerivativeForm::kLoop;
 }
 
 }  // namespace mbgen

@@ -26,6 +26,30 @@ struct InverseDynamicsPartials {
 
 InverseDynamicsPartials inverse_dynamics_partials(const SymModel& model, const Dynamics& dynamics, Program& program);
 
+/// \brief The directional derivative of tau(q, qd, qdd) along (dq, dqd):
+/// \f$\dot\tau = (\partial\tau/\partial q)\,dq + (\partial\tau/\partial\dot q)\,dqd\f$, one forward sweep
+/// (about three times the inverse dynamics), over the direction symbols dq[k], dqd[k].
+struct InverseDynamicsDirectional {
+  std::vector<GiNaC::realsymbol> dq, dqd;  ///< n each
+  std::vector<GiNaC::ex> dtau;             ///< n
+};
+
+InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& model, const Dynamics& dynamics,
+                                                        Program& program);
+
+/// How the derivative functions are emitted: all entries as one straight-line program,
+/// or, for large trees, as loops over the directions (inverse_dynamics_directional)
+/// and the parameters (inverse_dynamics_from_parameters), whose straight-line size
+/// grows as n instead of n^2.
+enum class DerivativeForm { kUnrolled, kLoop };
+
+/// Most coordinates for which the derivative functions are unrolled: the unrolled
+/// Jacobians grow as about 2n times the inverse dynamics (chinup14: 9x, 14 dof), which
+/// at 44 dof is 240 000 operations and past the temporaries limit at 64.
+inline constexpr int kMaxUnrolledDerivativeDof = 20;
+
+DerivativeForm derivative_form(const Model& model);
+
 /// What the forward dynamics' derivatives are computed from, at qdd = FD(q, qd, tau):
 /// differentiating \f$\tau(q, \dot q, \ddot q(q, \dot q, \tau)) = \tau\f$ gives
 /// \f$\partial\ddot q/\partial x = -M^{-1}\,\partial\tau/\partial x\f$ for x = q, qd and
@@ -53,15 +77,19 @@ std::vector<std::size_t> moving_bodies(const Model& model);
 /// I_xy, I_xz, I_yy, I_yz, I_zz, with I about the body frame origin, body axes.
 inline constexpr int kParametersPerBody = 10;
 
-/// tau = Y(q, qd, qdd) pi, with pi ten parameters per moving body.
-struct InertialRegressor {
-  std::vector<std::size_t> bodies;  ///< the moving bodies, in model order: column block k is bodies[k]
-  std::vector<GiNaC::ex> y;         ///< Y, row-major n * (10 bodies.size())
-  std::vector<GiNaC::ex> pi;        ///< the model's parameters (numbers or parameter symbols), 10 bodies.size()
+/// tau(q, qd, qdd; pi): the Newton-Euler pass with the moving bodies' inertial parameters
+/// as the input symbols pi[c], linear in them.
+struct ParameterInverseDynamics {
+  std::vector<std::size_t> bodies;     ///< the moving bodies, in model order: parameter block k is bodies[k]
+  std::vector<GiNaC::realsymbol> pi;   ///< 10 bodies.size()
+  std::vector<GiNaC::ex> tau;          ///< n
+  std::vector<GiNaC::ex> pi_values;    ///< the model's parameters (numbers or parameter symbols)
 };
 
-/// \brief The regressor: the Newton-Euler pass is linear in every body's (m, h, I_O), so
-/// with those as symbols its Jacobian by them is Y, free of them.
-InertialRegressor inertial_regressor(const SymModel& model, Program& program);
+ParameterInverseDynamics parameter_inverse_dynamics(const SymModel& model, Program& program);
+
+/// \brief The regressor Y = d tau / d pi of parameter_inverse_dynamics, row-major
+/// n * (10 moving bodies); free of pi, since tau is linear in it (checked).
+std::vector<GiNaC::ex> inertial_regressor(const ParameterInverseDynamics& id, Program& program);
 
 }  // namespace mbgen

@@ -43,7 +43,7 @@ class Printer {
       body_.code += fmt::format("  const S {} = {};\n", name, text);
     }
     for (const Output& o : outputs) body_.code += fmt::format("  {} = {};\n", o.lvalue, print(o.value).text);
-    for (const char* input : {"q", "qd", "qdd", "tau", "t", "p"})
+    for (const char* input : {"q", "qd", "qdd", "tau", "dq", "dqd", "pi", "t", "p"})
       if (inputs_.count(input)) body_.inputs_used.emplace_back(input);
     body_.ops = cse_.ops();
     return body_;
@@ -111,8 +111,8 @@ class Printer {
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
     if (program_.index_of(e) >= 0) throw std::logic_error("emit: temporary used before definition: " + name);
     const std::string input = name.substr(0, name.find_first_of(".["));
-    if (input != "q" && input != "qd" && input != "qdd" && input != "tau" && input != "t" && input != "p")
-      throw std::invalid_argument("emit: unknown symbol " + name);
+    static const std::set<std::string> kInputs{"q", "qd", "qdd", "tau", "dq", "dqd", "pi", "t", "p"};
+    if (!kInputs.count(input)) throw std::invalid_argument("emit: unknown symbol " + name);
     inputs_.insert(input);
     if (input == "p") return {"S(" + name + ")", Prec::kAtom};
     if (input == "t") return {name, Prec::kAtom};

@@ -17,7 +17,7 @@ namespace mbgen {
 struct EmittedBody {
   std::string code;  ///< statements, indented by two spaces, one per line
   OpCount ops;
-  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "tau", "t", "p" appear
+  bool uses(const std::string& input) const;  ///< whether "q", "qd", "qdd", "tau", "dq", "dqd", "pi", "t", "p" appear
   std::vector<std::string> inputs_used;
 };
 

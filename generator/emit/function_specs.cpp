@@ -126,6 +126,9 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
 
 namespace {
 
+// Eigen's default EIGEN_STACK_ALLOCATION_LIMIT, bytes
+constexpr long kEigenStackLimit = 131072;
+
 const char* const kDerivativeConvention =
     "\n/// Entry (i, j) of a matrix d y / d x is the partial derivative of y_i by x_j.";
 
@@ -145,15 +148,40 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
 
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program) {
   const int n = sm.dof();
-  const InverseDynamicsPartials id = inverse_dynamics_partials(sm, d, program);
+  const bool unrolled = derivative_form(sm.model()) == DerivativeForm::kUnrolled;
   std::vector<FunctionSpec> specs;
+
+  // the directional derivative, and the inverse dynamics of the inertial parameters
+  const InverseDynamicsDirectional dir = inverse_dynamics_directional(sm, d, program);
+  specs.push_back({"inverse_dynamics_directional", "derivatives",
+                   "Directional derivative of the inverse dynamics: dtau = (d tau / d q) dq + (d tau / d qd) dqd\n"
+                   "/// at (q, qd, qdd), one forward-mode sweep of the inverse dynamics' program.",
+                   {"q", "qd", "qdd", "dq", "dqd"}, "dtau, kDof", "dtau", vector_shape(n), dir.dtau});
+  const ParameterInverseDynamics pid = parameter_inverse_dynamics(sm, program);
+  const int columns = static_cast<int>(pid.pi_values.size());
+  specs.push_back({"inverse_dynamics_from_parameters", "regressor",
+                   "Inverse dynamics with the inertial parameters as an argument: tau = Y(q, qd, qdd) pi, linear\n"
+                   "/// in pi (the layout of inertial_parameters()).",
+                   {"q", "qd", "qdd", "pi"}, "tau, kDof", "tau", vector_shape(n), pid.tau, "Inputs are finite."});
+
   FunctionSpec idd{"inverse_dynamics_derivatives", "derivatives",
                    std::string("Partial derivatives of the inverse dynamics tau(q, qd, qdd) (inverse_dynamics) by\n"
-                               "/// q and qd, by forward-mode differentiation of its program; d tau / d qdd is mass_matrix(q).") +
+                               "/// q and qd; d tau / d qdd is mass_matrix(q).") +
                        kDerivativeConvention,
                    {"q", "qd", "qdd"}, "dtau_dq and dtau_dqd, kDof x kDof each", "r", {}, {}};
-  idd.fields = {{"dtau_dq", matrix_shape(n), id.dtau_dq}, {"dtau_dqd", matrix_shape(n), id.dtau_dqd}};
   idd.result_struct = "InverseDynamicsDerivatives";
+  InverseDynamicsPartials id;
+  if (unrolled) {
+    id = inverse_dynamics_partials(sm, d, program);
+    idd.brief += "\n/// All entries by forward-mode differentiation of the inverse dynamics' program, unrolled.";
+    idd.fields = {{"dtau_dq", matrix_shape(n), id.dtau_dq}, {"dtau_dqd", matrix_shape(n), id.dtau_dqd}};
+  } else {
+    idd.brief += "\n/// One inverse_dynamics_directional per column (a loop: the unrolled Jacobians of a tree this\n"
+                 "/// large would grow as n^2).";
+    idd.template_file = "inverse_dynamics_derivatives_loop.in";
+    idd.template_inputs = {"q", "qd", "qdd", "p"};
+    idd.calls = {{"inverse_dynamics_directional", 2L * n}};
+  }
   specs.push_back(std::move(idd));
 
   FunctionSpec fdd{"forward_dynamics_derivatives", "derivatives",
@@ -170,13 +198,13 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                          {"ROWS", int_list(tree.row)},
                          {"PACKED", std::to_string(tree.row.size())}};
   fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
-  if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+  if (!unrolled || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
     fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
     fdd.template_file = "forward_dynamics_derivatives_loop.in";
     fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
     fdd.template_inputs = {"q", "qd", "tau"};
     fdd.template_ops += ltdl_loop_ops(tree);
-    fdd.calls = {"inverse_dynamics_derivatives"};
+    fdd.calls = {{"inverse_dynamics_derivatives", 1}};
   } else {
     fdd.brief += "\n/// The factorisation, the forward dynamics and the partials straight-line, then the 3n\n"
                  "/// solves as row operations over the tree.";
@@ -202,21 +230,35 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
   }
   specs.push_back(std::move(fdd));
 
-  const InertialRegressor reg = inertial_regressor(sm, program);
-  const int columns = static_cast<int>(reg.pi.size());
-  specs.push_back({"regressor", "regressor",
+  FunctionSpec reg{"regressor", "regressor",
                    "Inertial-parameter regressor Y(q, qd, qdd): inverse_dynamics(q, qd, qdd) = Y pi with\n"
                    "/// pi = inertial_parameters(), ten columns per moving body in the order of\n"
                    "/// kMovingBodies: m, m c_x, m c_y, m c_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz (c the CoM in\n"
                    "/// the body frame, I the inertia about the body frame origin, body axes).",
                    {"q", "qd", "qdd"}, "Y, kDof x kInertialParameters", "Y",
-                   {"kDof", "kInertialParameters", n, columns, false}, reg.y, "Inputs are finite."});
+                   {"kDof", "kInertialParameters", n, columns, false}, {}, "Inputs are finite."};
+  if (unrolled) {
+    reg.values = inertial_regressor(pid, program);
+  } else {
+    reg.brief += "\n/// One inverse_dynamics_from_parameters per column (a loop, for a tree this large).";
+    if (static_cast<long>(n) * columns * 8 > kEigenStackLimit) {
+      // Eigen refuses fixed-size objects this large on the stack: one kDof x 10 block per moving body
+      reg.brief += "\n/// Y is returned as its column blocks, one kDof x 10 matrix per moving body (kMovingBodies):\n"
+                   "/// as one matrix it would pass Eigen's limit on fixed-size objects (EIGEN_STACK_ALLOCATION_LIMIT).";
+      reg.return_doc = "Y by column blocks: std::array of kMovingBodyCount matrices of kDof x 10";
+      reg.template_values = {{"BLOCKS", "1"}};
+    }
+    reg.template_file = "regressor_loop.in";
+    reg.template_inputs = {"q", "qd", "qdd", "p"};
+    reg.calls = {{"inverse_dynamics_from_parameters", columns}};
+  }
+  specs.push_back(std::move(reg));
   specs.push_back({"inertial_parameters", "regressor",
                    "The inertial parameters pi of regressor(): ten per moving body (kMovingBodies), m, m c,\n"
                    "/// then I_xx, I_xy, I_xz, I_yy, I_yz, I_zz about the body frame origin (body axes), with\n"
                    "/// I_O = I_C + m (c^T c E - c c^T) from the CoM inertia I_C of the model.",
                    {}, "pi, kInertialParameters (kg, kg m, kg m^2)", "pi",
-                   {"kInertialParameters", "1", columns, 1, false}, reg.pi, "None."});
+                   {"kInertialParameters", "1", columns, 1, false}, pid.pi_values, "None."});
   return specs;
 }
 

@@ -16,6 +16,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mbgen {
@@ -58,7 +59,8 @@ struct FunctionSpec {
   OpCount template_ops = {};  ///< arithmetic of its own code (the loop forward dynamics), exact
   std::vector<Field> fields = {};  ///< a struct result: its members, instead of values
   std::string result_struct = {};  ///< the struct template (model_info.hpp.in) when fields are given
-  std::vector<std::string> calls = {};  ///< emitted functions its template calls (their operations count too)
+  /// emitted functions its template calls, and how often (their operations count too)
+  std::vector<std::pair<std::string, long>> calls = {};
 };
 
 Shape vector_shape(int n);

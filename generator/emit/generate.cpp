@@ -28,12 +28,17 @@ const std::map<std::string, std::string>& input_docs() {
       {"t", "t: time (s), of q's scalar type (never deduced from t)"},
       {"t only", "t: time (s), converted to S (never deduced from t: S is double unless given)"},
       {"tau", "tau: joint forces (N) and torques (N m), kDof"},
+      {"dq", "dq: direction of the q derivative, kDof"},
+      {"dqd", "dqd: direction of the qd derivative, kDof"},
+      {"pi", "pi: inertial parameters in the layout of inertial_parameters(), kInertialParameters"},
       {"p", "p: model parameters (see Parameters), of scalar type P"},
       {"p unread", "p: model parameters (see Parameters); not read, as the result depends on t alone"}};
   return docs;
 }
 
-bool is_vector_input(const std::string& in) { return in == "q" || in == "qd" || in == "qdd" || in == "tau"; }
+bool is_vector_input(const std::string& in) {
+  return in == "q" || in == "qd" || in == "qdd" || in == "tau" || in == "dq" || in == "dqd" || in == "pi";
+}
 
 // The template parameter of a vector input: DerivedQ, DerivedQd, DerivedQdd, DerivedTau.
 std::string derived_type(const std::string& in) {
@@ -118,13 +123,19 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
   std::string sizes;
   for (const std::string& v : vectors) {
     const std::string d = derived_type(v);
-    sig.prologue += fmt::format(
-        "  static_assert(detail::kIsDofVector<{}>, \"{} must be a vector of kDof entries (fixed or dynamic size)\");\n", d, v);
+    if (v == "pi")
+      sig.prologue += fmt::format(
+          "  static_assert({0}::IsVectorAtCompileTime && ({0}::SizeAtCompileTime == kInertialParameters || "
+          "{0}::SizeAtCompileTime == Eigen::Dynamic), \"pi must be a vector of kInertialParameters entries\");\n",
+          d);
+    else
+      sig.prologue += fmt::format(
+          "  static_assert(detail::kIsDofVector<{}>, \"{} must be a vector of kDof entries (fixed or dynamic size)\");\n", d, v);
     if (v != "q")
       sig.prologue += fmt::format(
           "  static_assert(std::is_same_v<typename {}::Scalar, typename DerivedQ::Scalar>, \"{} must have q's scalar type\");\n",
           d, v);
-    sizes += (sizes.empty() ? "" : " && ") + v + ".size() == kDof";
+    sizes += (sizes.empty() ? "" : " && ") + v + (v == "pi" ? ".size() == kInertialParameters" : ".size() == kDof");
   }
   sig.prologue += fmt::format("  eigen_assert({} && \"{}: {} must have kDof entries\");\n", sizes, spec.name,
                               vectors.size() > 1 ? "the vectors" : "q");
@@ -221,8 +232,8 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   OpCount in_template = spec.template_ops;
   in_template += called;
   std::string ops_line = ops_doc(body.ops, in_template);
-  if (!spec.calls.empty())
-    ops_line += fmt::format(",\n/// the loops' count including the {} they call", fmt::join(spec.calls, ", "));
+  for (const auto& [name, times] : spec.calls)
+    ops_line += fmt::format(",\n/// the loops' count including {} call{} of {}", times, times == 1 ? "" : "s", name);
   std::map<std::string, std::string> values{
       {"BRIEF", spec.brief}, {"PARAM_DOCS", sig.docs}, {"RETURN_DOC", spec.return_doc},
       {"OPS", ops_line}, {"TEMPLATE_PARAMS", sig.template_params}, {"NAME", spec.name},
@@ -241,11 +252,20 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
     values.emplace("RETURN_TYPE", fmt::format("{}<{}>", spec.result_struct, sig.scalar));
     values.emplace("RESULT_TYPE", fmt::format("{}<S>", spec.result_struct));
     if (file == "struct_function.in") values.emplace("PRE", spec.pre);
-    if (file != "forward_dynamics_derivatives_loop.in") values.emplace("ZERO", zero);
-    if (file != "struct_function.in") values.emplace("NAN", nan);
+    if (file == "struct_function.in" || file == "forward_dynamics_derivatives.in") values.emplace("ZERO", zero);
+    if (file == "forward_dynamics_derivatives.in" || file == "forward_dynamics_derivatives_loop.in")
+      values.emplace("NAN", nan);
     if (file == "forward_dynamics_derivatives_loop.in")
       values.emplace("CALL_ARGS", fmt::format("q.template cast<S>(), qd.template cast<S>(), {}.qdd{}", spec.result,
                                               mode == ParamMode::kSymbolic ? ", p" : ""));
+    if (file == "inverse_dynamics_derivatives_loop.in") values.emplace("P", mode == ParamMode::kSymbolic ? ", p" : "");
+  } else if (file == "regressor_loop.in") {
+    const bool blocks = values.erase("BLOCKS") > 0;
+    values.emplace("RETURN_TYPE", blocks ? fmt::format("std::array<Eigen::Matrix<{}, kDof, 10>, kMovingBodyCount>", sig.scalar)
+                                         : returned);
+    values.emplace("RESULT_TYPE", blocks ? "std::array<Eigen::Matrix<S, kDof, 10>, kMovingBodyCount>" : element);
+    values.emplace("STORE", blocks ? spec.result + "[c / 10].col(c % 10)" : spec.result + ".col(c)");
+    values.emplace("P", mode == ParamMode::kSymbolic ? ", p" : "");
   } else if (spec.shape.per_body) {
     values.emplace("ELEMENT_TYPE", element);
     values.emplace("RETURN_TYPE", fmt::format("std::array<{}, kBodies>", returned));
@@ -348,10 +368,10 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     check_interrupt();
     progress("emitting " + spec.name);
     OpCount called;
-    for (const std::string& name : spec.calls) {
+    for (const auto& [name, times] : spec.calls) {
       const auto f = std::find_if(functions.begin(), functions.end(), [&](const EmittedFunction& e) { return e.name == name; });
       if (f == functions.end()) throw std::logic_error("emit: " + spec.name + " calls " + name + ", not emitted before it");
-      called += f->ops;
+      for (long k = 0; k < times; ++k) called += f->ops;
     }
     functions.push_back(emit_function(program, spec, options.mode, tpl, cache, called));
   }
@@ -448,10 +468,12 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
 
   // templates, read once; their bytes go into the banner hash
   const bool loop = forward_dynamics_form(model) == ForwardDynamicsForm::kLoop;
-  const std::vector<std::string> template_names{
+  const bool derivative_loops = derivative_form(model) == DerivativeForm::kLoop;
+  std::vector<std::string> template_names{
       "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "function.in", "array_function.in",
       "struct_function.in", forward_dynamics_template(model),
-      loop ? "forward_dynamics_derivatives_loop.in" : "forward_dynamics_derivatives.in"};
+      loop || derivative_loops ? "forward_dynamics_derivatives_loop.in" : "forward_dynamics_derivatives.in"};
+  if (derivative_loops) template_names.insert(template_names.end(), {"inverse_dynamics_derivatives_loop.in", "regressor_loop.in"});
   // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
