@@ -1,5 +1,6 @@
 // The URDF loader accepts every random valid tree of shared/tools/random-urdf.py
 // (branches, shuffled document order, prismatic and fixed joints).
+#include "cli_runner.hpp"
 #include "model_io.hpp"
 
 #include <gtest/gtest.h>
@@ -43,6 +44,26 @@ TEST(RandomUrdf, LoaderAcceptsTwentySeeds) {
     EXPECT_EQ(m.bodies[0].name, "base_link");
     EXPECT_EQ(m.joints.size() + 1, m.bodies.size());
   }
+}
+
+// the largest tree mbgen generates (64 dof, 3D, branched) still generates with every
+// function: the derivative functions of a tree this large are loops over the
+// directional derivative and the parameter form, not unrolled n^2 programs
+TEST(RandomUrdf, LargestTreeGeneratesEveryFunction) {
+  if (!std::ifstream(kScript).good()) GTEST_SKIP() << "no " << kScript;
+  const auto dir = mbgen::test::scratch("random_urdf_64");
+  const std::string urdf = (dir / "tree64.urdf").string();
+  const std::string cmd = "python3 '" + kScript + "' --seed 7 --dof 64 --branches 4 --prismatic-fraction 0.1 --states 0 --out '" +
+                          urdf + "' > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const mbgen::test::Outcome r =
+      mbgen::test::run_generator(dir, "generate '" + urdf + "' --out '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string derivatives = mbgen::test::slurp(dir / "out" / "tree64" / "derivatives.hpp");
+  EXPECT_NE(derivatives.find("inverse_dynamics_directional(q, qd, qdd, e, zero)"), std::string::npos);
+  const std::string regressor = mbgen::test::slurp(dir / "out" / "tree64" / "regressor.hpp");
+  EXPECT_NE(regressor.find("std::array<Eigen::Matrix<typename DerivedQ::Scalar, kDof, 10>, kMovingBodyCount> regressor("),
+            std::string::npos);
 }
 
 }  // namespace
