@@ -14,7 +14,7 @@ add_library(mbgen::studies ALIAS mbgen_studies)
 target_include_directories(mbgen_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/chinup ${CMAKE_CURRENT_SOURCE_DIR}/gait)
 target_compile_features(mbgen_studies PUBLIC cxx_std_17)
 target_link_libraries(mbgen_studies
-  PUBLIC mbgen::cli mbgen::runtime mbgen_study_chinup14_sym mbgen_study_winter_leg
+  PUBLIC mbgen::cli mbgen::runtime mbgen::collocation mbgen_study_chinup14_sym mbgen_study_winter_leg
   PRIVATE mbgen_warnings)
 
 add_executable(mbgen main.cpp)
