@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB MBGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(mbgen_tests ${MBGEN_TEST_SOURCES})
 target_link_libraries(mbgen_tests PRIVATE mbgen::cli mbgen::reference mbgen::studies mbgen::generated
-  GTest::gtest_main mbgen_warnings)
+  mbgen::collocation GTest::gtest_main mbgen_warnings)
 target_include_directories(mbgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mbgen_tests PRIVATE
   MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -19,7 +19,10 @@
 // dtau/dqdd = M(q_k) from the model, and -I for tau_k. The planner never
 // differences anything. The Hessian of the Lagrangian is Ipopt's limited-memory
 // quasi-Newton (BFGS) approximation (`hessian_approximation limited-memory`),
-// restricted to the variables that enter nonlinearly.
+// restricted to the variables that enter nonlinearly. Ipopt's scaling is ours:
+// tau and the dynamics rows by each coordinate's largest |tau| in the initial
+// guess, the cost by its initial value, so that the quasi-Newton approximation
+// starts from O(1) curvature in every block.
 //
 // The model enters through a dynamics adapter (any class with these const
 // members; n = number of coordinates):
@@ -650,6 +653,7 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   opt.SetIntegerValue("print_level", options.print_level);
   opt.SetStringValue("sb", "yes");  // no banner
   opt.SetStringValue("hessian_approximation", "limited-memory");
+  opt.SetStringValue("nlp_scaling_method", "user-scaling");  // CollocationNlp::get_scaling_parameters
   opt.SetNumericValue("tol", options.tolerance);
   opt.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);

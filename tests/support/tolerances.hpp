@@ -167,4 +167,27 @@ inline constexpr double kEnergyDrift = 1e-8;
 /// work (seen 2.6e-3 J, 6e-5 relative); a missing term would be O(1) relative.
 inline constexpr double kWorkTrapezoid = 1e-3;
 
+// direct collocation (collocation_test)
+
+/// max |g| of a collocation solution, dynamics (N m) and defects (rad, rad/s): the
+/// issue's bound. Ipopt stops on constr_viol_tol = 1e-9 (CollocationOptions' default),
+/// and its last Newton step usually takes the violation to rounding (seen ~1e-15).
+inline constexpr double kCollocationConstraint = 1e-8;
+
+/// A collocation result, extrapolated (Richardson, N and 2N), against a closed-form
+/// optimum: the bound. The extrapolated error is O(h^4), ~1e-8 at N = 40 on
+/// the test's O(1) problem; Ipopt is run to tol 1e-12.
+inline constexpr double kCollocationKnownOptimum = 1e-6;
+
+/// The numeric RNEA (rnea.hpp) at a collocation solution's nodes against its tau (N m):
+/// the bound. Generated and numeric dynamics agree to ~1e-13 and the solution
+/// meets its own dynamics to kCollocationConstraint.
+inline constexpr double kCollocationRnea = 1e-6;
+
+/// The error ratio e_N / e_2N of a second-order method: 4, within 3.5 to 4.5 (order
+/// 2 +- 0.2) when N is large enough for the O(h^3) terms to fade (N >= 20 on the tests'
+/// O(1) problems; seen 3.7 to 3.9).
+inline constexpr double kSecondOrderRatioLow = 3.5;
+inline constexpr double kSecondOrderRatioHigh = 4.5;
+
 }  // namespace mbgen::tol
