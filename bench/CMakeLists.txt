@@ -95,3 +95,8 @@ add_executable(simulate_bench simulate_bench.cpp)
 target_link_libraries(simulate_bench PRIVATE mbgen::cli mbgen_warnings)
 target_include_directories(simulate_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(simulate_bench PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Direct collocation of the chin-up with emitted, automatic-differentiation and
+# finite-difference derivatives (runtime/mbgen/collocation.hpp).
+add_executable(collocation_bench collocation_bench.cpp)
+target_link_libraries(collocation_bench PRIVATE mbgen::studies mbgen::collocation mbgen_warnings)
+target_compile_definitions(collocation_bench PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -140,3 +140,71 @@ TEST(ChinupCli, HelpDescribesPresetsAndVias) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ChinupCli, BadCollocationOptionsAreUsageErrors) {
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"--method spline", "--method"},
+      {"--method collocation --cost effort", "--cost"},
+      {"--method collocation --nodes 1", "--nodes: 1 is not between 2 and 2000"},
+      {"--method collocation --nodes x", "--nodes"},
+      {"--method collocation --passive grip", "--passive: 'grip' is not a coordinate of chinup14 (coordinates: bar_x"},
+      {"--method collocation --passive hand,hand", "--passive: 'hand' is given twice"},
+      {"--method collocation --torque-limit hand", "--torque-limit 'hand': expected NAME=NM"},
+      {"--method collocation --torque-limit hand=-5", "--torque-limit 'hand=-5': the limit must be > 0"},
+      {"--method collocation --torque-limit hand=abc", "--torque-limit hand: 'abc' is not a finite number"},
+      {"--method collocation --torque-limit palm=5", "'palm' is not a coordinate of chinup14"},
+      {"--method collocation --torque-limit elbow=5 --torque-limit elbow=6", "--torque-limit: 'elbow' is given twice"},
+      {"--method collocation --regularization -1", "--regularization: -1 must be finite and >= 0"},
+      {"--method collocation --sweep 1:2:0.5", "--sweep needs --method lq"},
+      {"--method collocation --via 1:elbow=10", "--via needs --method lq"},
+      {"--cost torque", "--cost needs --method collocation"},
+      {"--passive hand", "--passive needs --method collocation"},
+  };
+  for (const Case& c : cases) {
+    const fs::path dir = scratch("chinup_cli_bad_collocation");
+    const std::string out = (dir / "out").string();
+    const auto r = run_mbgen(dir, "chinup --out '" + out + "' " + c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("mbgen: error: ", 0), 0u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+    EXPECT_FALSE(fs::exists(out)) << c.args << " wrote output";
+  }
+}
+
+// A small collocation run with the grip passive: the LQ run's files for the plan
+// (one row per node), the comparison files, and no moment at the hand.
+TEST(ChinupCli, SmallCollocationRunWithAPassiveGrip) {
+  const fs::path dir = scratch("chinup_cli_collocation");
+  const fs::path out = dir / "out";
+  const auto r = run_mbgen(dir, "chinup --method collocation --cost torque --nodes 10 --samples 100 --passive hand --out '" +
+                                    out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("LQ plan against collocation"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("int_tau2"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("ipopt iteration    0"), std::string::npos) << r.err;
+  for (const char* f : {"chinup_C.csv", "chinup_C_moments.png", "chinup_C_compare.csv", "chinup_C_compare_moments.png",
+                        "chinup_C_compare_powers.png", "chinup_summary.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const mbgen::CsvTable table = mbgen::CsvTable::read(out / "chinup_C.csv");
+  ASSERT_EQ(table.rows(), 11u);
+  for (const double tau : table.numbers("tau_hand")) EXPECT_LE(std::abs(tau), mbgen::tol::kCollocationConstraint);
+  EXPECT_NEAR(table.numbers("q_elbow").back() * kRadToDeg, 170.0, mbgen::tol::kBoundary * kRadToDeg);
+  const mbgen::CsvTable compare = mbgen::CsvTable::read(out / "chinup_C_compare.csv");
+  EXPECT_GT(max_abs(compare.numbers("tau_lq_hand")), 100.0);  // the LQ plan needs a grip moment
+}
+
+TEST(ChinupCli, HelpDescribesCollocation) {
+  const fs::path dir = scratch("chinup_cli_help_collocation");
+  const auto r = run_mbgen(dir, "chinup --help");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"--method", "--cost", "--nodes", "--passive", "--torque-limit", "--regularization",
+                        "--range-margin", "--power-smoothing", "limited-memory", "compare_moments"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+}  // namespace

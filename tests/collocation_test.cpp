@@ -46,13 +46,23 @@ LinearDynamics double_integrator(int n) {
 
 namespace arm2 = mbgen::models::arm2;
 
-// The generated arm2 header as a planner adapter.
+// The generated arm2 header as a planner adapter, with its emitted derivatives.
 struct Arm2Dynamics {
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
     return arm2::inverse_dynamics(q, qd, qdd);
   }
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const { return arm2::mass_matrix(q); }
-  // derivatives by automatic differentiation through the emitted inverse_dynamics
+  void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
+    const auto d = arm2::inverse_dynamics_derivatives(q, qd, qdd);
+    dtau_dq = d.dtau_dq;
+    dtau_dqd = d.dtau_dqd;
+  }
+};
+
+// The same with the derivatives by automatic differentiation through the emitted
+// inverse_dynamics (autodiff_inverse_dynamics_derivatives).
+struct Arm2AutoDiffDynamics : Arm2Dynamics {
   void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                     Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
     mbgen::autodiff_inverse_dynamics_derivatives<arm2::kDof>(
@@ -216,15 +226,16 @@ TEST(Collocation, PassiveElbowOfArm2HasNoMomentAndObeysTheNumericDynamics) {
 
 // A random point of arm2's transcription (every cost): the planner's Jacobian entries
 // and cost gradient against central differences of its own constraints and cost.
-TEST(Collocation, JacobianAndGradientMatchCentralDifferences) {
-  const Arm2Dynamics dynamics;
-  mbgen::test::Rng rng(5);
+template <class Dynamics>
+void expect_derivatives_match_central_differences(unsigned seed) {
+  const Dynamics dynamics;
+  mbgen::test::Rng rng(seed);
   CollocationOptions o = rest_to_rest(rng.vector(2, -1, 1), rng.vector(2, -1, 1), 0.1, 0.9, 4);
   o.acceleration_regularization = 0.3;
   o.torque_weight = Eigen::Vector2d(0.7, 1.9);
   for (const CollocationCost cost : {CollocationCost::kAcceleration, CollocationCost::kTorque, CollocationCost::kEnergy}) {
     o.cost = cost;
-    const mbgen::CollocationTranscription<Arm2Dynamics> problem(dynamics, o);
+    const mbgen::CollocationTranscription<Dynamics> problem(dynamics, o);
     const int nv = problem.variable_count(), nc = problem.constraint_count();
     const Eigen::VectorXd x = rng.vector(nv, -2, 2);
     const auto jac = problem.jacobian_triplets(x.data());
@@ -248,6 +259,14 @@ TEST(Collocation, JacobianAndGradientMatchCentralDifferences) {
           << "gradient " << j << " cost " << static_cast<int>(cost);
     }
   }
+}
+
+TEST(Collocation, JacobianAndGradientMatchCentralDifferences) {
+  expect_derivatives_match_central_differences<Arm2Dynamics>(5);
+}
+
+TEST(Collocation, AutoDiffDerivativesGiveTheSameCheckedJacobian) {
+  expect_derivatives_match_central_differences<Arm2AutoDiffDynamics>(6);
 }
 
 TEST(Collocation, ProgressIsReportedAndCanStopTheSolve) {

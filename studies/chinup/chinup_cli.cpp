@@ -3,6 +3,8 @@
 #include "chinup_cli.hpp"
 #include "cli.hpp"
 
+#include "chinup_collocation.hpp"
+
 #include "chinup_report.hpp"
 #include "chinup_study.hpp"
 #include "model_io.hpp"
@@ -16,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,7 +40,115 @@ struct ChinupOptions {
   int samples = 1000;
   std::string sweep;
   std::string out = "out";
+  // --method collocation and its options
+  std::string method = "lq";
+  std::string cost = "torque";
+  int nodes = 50;
+  std::vector<std::string> passive;        ///< NAME[,NAME...] items as given
+  std::vector<std::string> torque_limits;  ///< NAME=NM items as given
+  double regularization = 10.0;
+  double range_margin_deg = 30.0;
+  double power_smoothing = 1.0;
+  std::vector<CLI::Option*> collocation_only;  ///< options that need --method collocation
 };
+
+// --passive and --torque-limit by coordinate name into the settings
+chinup::CollocationSettings collocation_settings(const ChinupOptions& o, const Model& model) {
+  chinup::CollocationSettings s;
+  s.cost = o.cost == "acceleration" ? CollocationCost::kAcceleration
+           : o.cost == "energy"     ? CollocationCost::kEnergy
+                                    : CollocationCost::kTorque;
+  if (o.nodes < 2 || o.nodes > 2000) throw UsageError(fmt::format("--nodes: {} is not between 2 and 2000", o.nodes));
+  s.intervals = o.nodes;
+  const std::vector<std::string> names = model.coordinate_names();
+  const auto index_of = [&](const std::string& name, const std::string& what) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end())
+      throw UsageError(fmt::format("{}: '{}' is not a coordinate of {} (coordinates: {})", what, name, model.name,
+                                   fmt::join(names, ", ")));
+    return static_cast<int>(it - names.begin());
+  };
+  for (const std::string& list : o.passive) {
+    std::size_t at = 0;
+    while (true) {
+      const std::size_t comma = std::min(list.find(',', at), list.size());
+      const int k = index_of(list.substr(at, comma - at), "--passive");
+      if (std::find(s.passive.begin(), s.passive.end(), k) != s.passive.end())
+        throw UsageError(fmt::format("--passive: '{}' is given twice", names[static_cast<std::size_t>(k)]));
+      s.passive.push_back(k);
+      if (comma == list.size()) break;
+      at = comma + 1;
+    }
+  }
+  if (!o.torque_limits.empty()) s.tau_limit = Eigen::VectorXd::Constant(model.dof(), std::numeric_limits<double>::infinity());
+  for (const std::string& item : o.torque_limits) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw UsageError(fmt::format("--torque-limit '{}': expected NAME=NM", item));
+    const int k = index_of(item.substr(0, eq), "--torque-limit '" + item + "'");
+    if (std::isfinite(s.tau_limit[k])) throw UsageError(fmt::format("--torque-limit: '{}' is given twice", item.substr(0, eq)));
+    const double limit = parse_number(item.substr(eq + 1), "--torque-limit " + item.substr(0, eq));
+    if (!(limit > 0.0)) throw UsageError(fmt::format("--torque-limit '{}': the limit must be > 0", item));
+    s.tau_limit[k] = limit;
+  }
+  if (!(o.regularization >= 0.0) || !std::isfinite(o.regularization))
+    throw UsageError(fmt::format("--regularization: {} must be finite and >= 0", o.regularization));
+  if (!(o.range_margin_deg >= 0.0) || !std::isfinite(o.range_margin_deg))
+    throw UsageError(fmt::format("--range-margin: {} must be finite and >= 0", o.range_margin_deg));
+  if (!(o.power_smoothing > 0.0) || !std::isfinite(o.power_smoothing))
+    throw UsageError(fmt::format("--power-smoothing: {} must be finite and > 0", o.power_smoothing));
+  s.regularization = o.regularization;
+  s.range_margin = o.range_margin_deg * M_PI / 180.0;
+  s.power_smoothing = o.power_smoothing;
+  return s;
+}
+
+// The collocation run: the LQ plan (as printed by the LQ run, and at the nodes), the
+// collocation plan from it, the LQ run's files for the collocation plan and the comparison.
+int run_collocation(const ChinupOptions& o, const Model& model, const chinup::Boundary& boundary) {
+  chinup::CollocationSettings settings = collocation_settings(o, model);
+  const chinup::Result lq = chinup::run(model, boundary, o.samples);
+  const chinup::Result lq_nodes = chinup::run(model, boundary, settings.intervals);
+  settings.progress = [](const CollocationProgress& p) {
+    if (p.iteration % 10 == 0)
+      std::cerr << fmt::format("mbgen chinup: ipopt iteration {:>4}: objective {:.6e}, infeasibility {:.1e}\n",
+                               p.iteration, p.objective, p.infeasibility);
+    return true;
+  };
+  std::cerr << fmt::format("mbgen chinup: collocation, cost {}, {} intervals, from the LQ plan\n", o.cost, o.nodes);
+  chinup::CollocationRun run;
+  try {
+    run = chinup::run_collocation(model, boundary, settings);
+  } catch (const CollocationError& e) {
+    throw std::runtime_error(fmt::format("collocation (cost {}, {} intervals): {}", o.cost, o.nodes, e.what()));
+  }
+  std::cerr << fmt::format(
+      "mbgen chinup: ipopt: {} after {} iterations in {:.2f} s; max constraint violation {:.1e}\n",
+      run.solution.status, run.solution.iterations, run.seconds, run.solution.constraint_violation);
+
+  std::filesystem::create_directories(o.out);
+  chinup::remove_previous_run(o.out, o.subject);
+  const chinup::Result& r = run.result;
+  const std::filesystem::path csv = chinup::write_trajectory(o.out, o.subject, model, r.trajectory);
+  chinup::plot_run(o.out, o.subject, model, r, csv);
+  chinup::write_joint_table(o.out, o.subject, model, r);
+  chinup::write_summary(o.out, model, {o.subject}, {r});
+  chinup::print_run(std::cout, o.subject, model, r);
+  const std::string what = fmt::format("collocation ({} cost, {} intervals)", o.cost, o.nodes);
+  chinup::print_comparison(std::cout, model, lq, r, what);
+  Eigen::Index worst = 0;
+  const Eigen::VectorXd dq = (r.trajectory.q - lq_nodes.trajectory.q).cwiseAbs().colwise().maxCoeff();
+  dq.maxCoeff(&worst);
+  std::cout << fmt::format("  max |q - q_LQ| over the nodes: {:.3e} ({}, {})\n", dq[worst],
+                           model.coordinate_names()[static_cast<std::size_t>(worst)],
+                           model.coordinate_joint(static_cast<int>(worst)).type == JointType::kRevolute ? "rad" : "m");
+  std::cout << fmt::format("  ipopt: {}, {} iterations, {:.2f} s, max constraint violation {:.1e}\n",
+                           run.solution.status, run.solution.iterations, run.seconds,
+                           run.solution.constraint_violation);
+  chinup::plot_comparison(o.out, o.subject, model, lq_nodes, lq, r, "collocation");
+  chinup::write_file_list(o.out, o.subject, false);
+  std::cerr << fmt::format("mbgen chinup: wrote CSV and PNG files under {}/\n", o.out);
+  return kExitOk;
+}
 
 std::vector<double> parse_sweep(const std::string& spec) {
   const std::size_t a = spec.find(':'), b = spec.rfind(':');
@@ -144,6 +255,13 @@ int run_chinup(ChinupOptions o) {
   const Model model = load_model(o.model, load);
   chinup::Boundary boundary = chinup::read_boundary(o.model, model, checked_preset(o));
   apply_overrides(o, model, boundary);
+  if (o.method == "collocation") {
+    if (!durations.empty()) throw UsageError("--sweep needs --method lq (a sweep plans hundreds of chin-ups)");
+    if (!boundary.via.empty()) throw UsageError("--via needs --method lq");
+    return run_collocation(o, model, boundary);
+  }
+  for (const CLI::Option* opt : o.collocation_only)
+    if (opt->count() > 0) throw UsageError(opt->get_name() + " needs --method collocation");
   std::vector<Model> sweep_models;
   for (const std::string& s : o.sweep_subjects) {
     if (durations.empty()) break;
@@ -203,6 +321,38 @@ void add_chinup_command(CLI::App& app, int& result) {
   cmd->add_option("--sweep", o->sweep, "durations FROM:TO:STEP in s for the energy sweep (Fig. 4), e.g. 0.5:2.5:0.05");
   cmd->add_option("--sweep-subjects", o->sweep_subjects, "subjects of the sweep")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->add_option("--method", o->method,
+                  "lq: the paper's LQ plan (a cubic per coordinate); collocation: direct collocation on Ipopt "
+                  "from the LQ plan, with the dynamics as constraints")
+      ->check(CLI::IsMember({"lq", "collocation"}))
+      ->capture_default_str();
+  o->collocation_only.push_back(
+      cmd->add_option("--cost", o->cost,
+                      "collocation cost: torque (int sum_hinges tau_i^2 dt), energy (int sum_i sqrt(P_i^2 + eps^2) dt, "
+                      "a smooth E_abs) or acceleration (the LQ cost 1/2 int qdd^T qdd dt)")
+          ->check(CLI::IsMember({"torque", "energy", "acceleration"}))
+          ->capture_default_str());
+  o->collocation_only.push_back(
+      cmd->add_option("--nodes", o->nodes, "collocation intervals N (N + 1 nodes, t1 and t2 included), 2 to 2000")
+          ->capture_default_str());
+  o->collocation_only.push_back(cmd->add_option(
+      "--passive", o->passive,
+      "coordinates without an actuator (tau = 0 throughout), NAME[,NAME...], repeatable; e.g. hand: the grip "
+      "cannot exert a moment on the bar"));
+  o->collocation_only.push_back(cmd->add_option(
+      "--torque-limit", o->torque_limits, "|tau| <= NM for one coordinate, NAME=NM (N m; N for slides), repeatable"));
+  o->collocation_only.push_back(
+      cmd->add_option("--regularization", o->regularization,
+                      "r: the torque and energy costs add r/2 int qdd^T qdd dt, which rules out node-to-node "
+                      "oscillations that the trapezoid rule mistakes for cheap work")
+          ->capture_default_str());
+  o->collocation_only.push_back(
+      cmd->add_option("--range-margin", o->range_margin_deg,
+                      "each hinge stays within its boundary values widened by this many degrees (the bar slides "
+                      "stay at the bar)")
+          ->capture_default_str());
+  o->collocation_only.push_back(
+      cmd->add_option("--power-smoothing", o->power_smoothing, "eps of the energy cost (W)")->capture_default_str());
   cmd->footer(
       "Presets of the shipped models/chinup14.yaml (both reach the same final posture, the paper's\n"
       "reconstructed one; they differ in the turn the shoulder and neck make):\n"
@@ -219,7 +369,16 @@ void add_chinup_command(CLI::App& app, int& result) {
       "(the one without via points). Knot velocities not given after :qd= are free and chosen to\n"
       "minimise the cost J (then q, qd and qdd are continuous there). Example:\n"
       "  mbgen chinup --via 1.0:elbow=120,shoulder=-60 --via 1.5:elbow=160:qd=elbow=30 --out out\n"
-      "--via cannot be combined with --sweep.\n\n" + chinup::definitions());
+      "--via cannot be combined with --sweep.\n"
+      "\n"
+      "--method collocation plans the chin-up by trapezoidal direct collocation on N intervals\n"
+      "(second order) with Ipopt: q, qd, qdd, tau at the nodes, tau = inverse dynamics at every\n"
+      "node, exact derivatives, a limited-memory quasi-Newton Hessian; initial guess: the LQ plan.\n"
+      "It writes the LQ run's files for the collocation plan (rows: the nodes), and the LQ plan\n"
+      "against it: a table on stdout, chinup_S_compare.csv, chinup_S_compare_moments.png and\n"
+      "chinup_S_compare_powers.png. Progress (every 10th Ipopt iteration) goes to stderr. Example:\n"
+      "  mbgen chinup --method collocation --cost torque --nodes 50 --passive hand --out out\n"
+      "Collocation cannot be combined with --sweep or --via.\n\n" + chinup::definitions());
   cmd->callback([o, &result]() { result = report_errors([&] { return run_chinup(*o); }); });
 }
 

@@ -1,4 +1,5 @@
 #include "chinup_report.hpp"
+#include "chinup_collocation.hpp"
 
 #include "atomic_file.hpp"
 #include "csv.hpp"
@@ -427,6 +428,82 @@ void print_sweep(std::ostream& os, const std::vector<std::string>& subjects, con
   }
 }
 
+void print_comparison(std::ostream& os, const Model& model, const Result& lq, const Result& other,
+                      const std::string& what) {
+  os << fmt::format("\nLQ plan against {}\n", what);
+  os << fmt::format("  {:<20} {:>12} {:>12} {:>12}\n", "quantity", "lq", "other", "other - lq");
+  const auto row = [&](const std::string& name, double a, double b) {
+    os << fmt::format("  {:<20} {:>12.2f} {:>12.2f} {:>12.2f}\n", name, a, b, b - a);
+  };
+  row("E_abs (J)", lq.energies.absolute, other.energies.absolute);
+  row("E_pos (J)", lq.energies.positive, other.energies.positive);
+  row("int_tau2 (N2 m2 s)", torque_squared_integral(model, lq.trajectory), torque_squared_integral(model, other.trajectory));
+  row("J (rad2/s3)", lq.energies.lq_cost, other.energies.lq_cost);
+  const std::vector<std::string> names = model.coordinate_names();
+  for (int k = 0; k < model.dof(); ++k)
+    row("peak_tau_" + names[static_cast<std::size_t>(k)] + (is_hinge(model, k) ? " (N m)" : " (N)"),
+        lq.trajectory.tau.col(k).cwiseAbs().maxCoeff(), other.trajectory.tau.col(k).cwiseAbs().maxCoeff());
+  os << "  int_tau2 = int sum_hinges tau_i^2 dt (the bar slides' forces are reactions, not joint effort)\n";
+}
+
+void plot_comparison(const fs::path& out, const std::string& subject, const Model& model, const Result& lq,
+                     const Result& lq_fine, const Result& other, const std::string& what) {
+  const Trajectory& a = lq.trajectory;
+  const Trajectory& b = other.trajectory;
+  if (a.t.size() != b.t.size() || (a.t - b.t).cwiseAbs().maxCoeff() > 1e-9)
+    throw std::invalid_argument("plot_comparison: the LQ plan must be sampled at the other plan's times");
+  const std::vector<std::string> names = model.coordinate_names();
+  std::vector<CsvColumn> cols{{"t", std::vector<double>(b.t.data(), b.t.data() + b.t.size())}};
+  for (int k = 0; k < model.dof(); ++k) {
+    const std::string nm = names[static_cast<std::size_t>(k)];
+    cols.push_back({"tau_lq_" + nm, column(a.tau, k)});
+    cols.push_back({"tau_other_" + nm, column(b.tau, k)});
+    cols.push_back({"power_lq_" + nm, column(a.power, k)});
+    cols.push_back({"power_other_" + nm, column(b.power, k)});
+  }
+  const fs::path csv = out / fmt::format("chinup_{}_compare.csv", subject);
+  write_csv(csv, cols);
+
+  std::string numbers = fmt::format(
+      "LQ (dashed): E_abs {:.0f} J, E_pos {:.0f} J, int tau^2 dt {:.0f} N2 m2 s. {} (solid): E_abs {:.0f} J, "
+      "E_pos {:.0f} J, int tau^2 dt {:.0f} N2 m2 s. Peak |tau| (N m), LQ / other:",
+      lq_fine.energies.absolute, lq_fine.energies.positive, torque_squared_integral(model, lq_fine.trajectory), what,
+      other.energies.absolute, other.energies.positive, torque_squared_integral(model, b));
+  for (int k = 0; k < model.dof(); ++k)
+    if (is_hinge(model, k))
+      numbers += fmt::format(" {} {:.0f} / {:.0f},", names[static_cast<std::size_t>(k)],
+                             lq_fine.trajectory.tau.col(k).cwiseAbs().maxCoeff(), b.tau.col(k).cwiseAbs().maxCoeff());
+  numbers.back() = '.';
+  const char* const colours[] = {"#1f4e9e", "#c0392b", "#1e8449", "#7d3c98", "#d35400", "#138d90", "#b7950b", "#000000"};
+  // one chart per quantity: the hinges whose curve reaches `floor` in either plan
+  const auto chart = [&](const char* what_png, const char* prefix, const Eigen::MatrixXd& ma, const Eigen::MatrixXd& mb,
+                         const std::string& title, const std::string& y_label, double floor, const char* unit) {
+    PlotSpec spec{csv, out / fmt::format("chinup_{}_{}.png", subject, what_png), title, "time (s)", y_label, {}};
+    std::vector<std::string> small;
+    std::size_t c = 0;
+    for (int k = 0; k < model.dof(); ++k) {
+      if (!is_hinge(model, k)) continue;
+      const std::string nm = names[static_cast<std::size_t>(k)];
+      if (std::max(ma.col(k).cwiseAbs().maxCoeff(), mb.col(k).cwiseAbs().maxCoeff()) < floor) {
+        small.push_back(nm);
+        continue;
+      }
+      const std::string colour = colours[c++ % std::size(colours)];
+      spec.series.push_back({"t", fmt::format("{}_lq_{}", prefix, nm), nm + " LQ", "dashed", colour});
+      spec.series.push_back({"t", fmt::format("{}_other_{}", prefix, nm), nm + " " + what, "solid", colour});
+    }
+    std::string note = numbers;
+    if (!small.empty()) note += fmt::format(" Below {} {} in both plans, not drawn: {}.", floor, unit, join(small, ", "));
+    spec.note = wrap(note);
+    plot_png(spec);
+  };
+  chart("compare_moments", "tau", a.tau, b.tau,
+        fmt::format("Joint moments, LQ plan against {}, subject {}", what, subject), "moment (N m)", 10.0, "N m");
+  chart("compare_powers", "power", a.power, b.power,
+        fmt::format("Joint powers P_i = tau_i qd_i, LQ plan against {}, subject {}", what, subject), "power (W)", 10.0,
+        "W");
+}
+
 std::string definitions() {
   return "Quantities (SI units):\n"
          "  tau_i       generalized force of coordinate i: moment (N m) for a hinge, force (N) for the bar slides\n"
@@ -455,7 +532,8 @@ bool is_study_name(const std::string& name) {
 std::vector<std::string> owned_files(const std::string& subject, bool sweep) {
   std::vector<std::string> names{fmt::format("chinup_{}.csv", subject), fmt::format("chinup_{}_joints.csv", subject),
                                  fmt::format("chinup_{}_stick.dat", subject), "chinup_summary.csv", kFileList};
-  for (const char* fig : {"angles", "bar_force", "moments", "powers", "stick"})
+  names.push_back(fmt::format("chinup_{}_compare.csv", subject));
+  for (const char* fig : {"angles", "bar_force", "moments", "powers", "stick", "compare_moments", "compare_powers"})
     for (const char* ext : {"png", "gp"}) names.push_back(fmt::format("chinup_{}_{}.{}", subject, fig, ext));
   if (sweep)
     for (const char* f : {"chinup_sweep.csv", "chinup_sweep.png", "chinup_sweep.gp"}) names.push_back(f);

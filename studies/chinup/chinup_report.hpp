@@ -51,6 +51,20 @@ void print_run(std::ostream& os, const std::string& subject, const Model& model,
 void print_sweep(std::ostream& os, const std::vector<std::string>& subjects, const std::vector<double>& durations,
                  const std::vector<SweepRow>& rows);
 
+/// The LQ plan against another plan of the same chin-up (`what` names the latter,
+/// e.g. "collocation, cost torque, 50 intervals"): E_abs, E_pos, int tau^2 dt over
+/// the hinges, J and every hinge's peak |tau|, one row each, on `os`.
+void print_comparison(std::ostream& os, const Model& model, const Result& lq, const Result& other,
+                      const std::string& what);
+
+/// OUT/chinup_<subject>_compare.csv (tau and power of both plans at the other plan's
+/// samples; `lq` must be sampled at the same times) and the figures
+/// chinup_<subject>_compare_moments.png and chinup_<subject>_compare_powers.png: LQ
+/// dashed, the other plan solid, one colour per joint; the captions give E_abs, E_pos,
+/// int tau^2 dt and peak moments of `lq_fine` (the LQ run as printed) and `other`.
+void plot_comparison(const std::filesystem::path& out, const std::string& subject, const Model& model,
+                     const Result& lq, const Result& lq_fine, const Result& other, const std::string& what);
+
 /// What the quantities in the tables, CSVs and figures are, with units (for
 /// `mbgen chinup --help` and under the table).
 std::string definitions();
