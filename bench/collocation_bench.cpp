@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   Emitted emitted{mbgen::parameters_from_model<dyn::Parameters>(model)};
   const AutoDiff autodiff{emitted};
   const FiniteDifference differences{emitted};
-  for (const char* cost : {"torque", "torque, hand passive"}) {
+  for (const char* cost : {"torque, hand passive", "torque"}) {
     for (const int n : sizes) {
       mbgen::chinup::CollocationSettings s;
       s.intervals = n;

@@ -431,9 +431,9 @@ void print_sweep(std::ostream& os, const std::vector<std::string>& subjects, con
 void print_comparison(std::ostream& os, const Model& model, const Result& lq, const Result& other,
                       const std::string& what) {
   os << fmt::format("\nLQ plan against {}\n", what);
-  os << fmt::format("  {:<20} {:>12} {:>12} {:>12}\n", "quantity", "lq", "other", "other - lq");
+  os << fmt::format("  {:<24} {:>12} {:>12} {:>12}\n", "quantity", "lq", "other", "other - lq");
   const auto row = [&](const std::string& name, double a, double b) {
-    os << fmt::format("  {:<20} {:>12.2f} {:>12.2f} {:>12.2f}\n", name, a, b, b - a);
+    os << fmt::format("  {:<24} {:>12.2f} {:>12.2f} {:>12.2f}\n", name, a, b, b - a);
   };
   row("E_abs (J)", lq.energies.absolute, other.energies.absolute);
   row("E_pos (J)", lq.energies.positive, other.energies.positive);
@@ -466,9 +466,9 @@ void plot_comparison(const fs::path& out, const std::string& subject, const Mode
 
   std::string numbers = fmt::format(
       "LQ (dashed): E_abs {:.0f} J, E_pos {:.0f} J, int tau^2 dt {:.0f} N2 m2 s. {} (solid): E_abs {:.0f} J, "
-      "E_pos {:.0f} J, int tau^2 dt {:.0f} N2 m2 s. Peak |tau| (N m), LQ / other:",
+      "E_pos {:.0f} J, int tau^2 dt {:.0f} N2 m2 s. Peak |tau| (N m), LQ / {}:",
       lq_fine.energies.absolute, lq_fine.energies.positive, torque_squared_integral(model, lq_fine.trajectory), what,
-      other.energies.absolute, other.energies.positive, torque_squared_integral(model, b));
+      other.energies.absolute, other.energies.positive, torque_squared_integral(model, b), what);
   for (int k = 0; k < model.dof(); ++k)
     if (is_hinge(model, k))
       numbers += fmt::format(" {} {:.0f} / {:.0f},", names[static_cast<std::size_t>(k)],
@@ -480,17 +480,23 @@ void plot_comparison(const fs::path& out, const std::string& subject, const Mode
                          const std::string& title, const std::string& y_label, double floor, const char* unit) {
     PlotSpec spec{csv, out / fmt::format("chinup_{}_{}.png", subject, what_png), title, "time (s)", y_label, {}};
     std::vector<std::string> small;
-    std::size_t c = 0;
+    std::vector<int> drawn;
     for (int k = 0; k < model.dof(); ++k) {
       if (!is_hinge(model, k)) continue;
-      const std::string nm = names[static_cast<std::size_t>(k)];
-      if (std::max(ma.col(k).cwiseAbs().maxCoeff(), mb.col(k).cwiseAbs().maxCoeff()) < floor) {
-        small.push_back(nm);
-        continue;
-      }
+      if (std::max(ma.col(k).cwiseAbs().maxCoeff(), mb.col(k).cwiseAbs().maxCoeff()) < floor)
+        small.push_back(names[static_cast<std::size_t>(k)]);
+      else
+        drawn.push_back(k);
+    }
+    // joints with the same curves in both plans (left and right legs) drawn once
+    Eigen::MatrixXd both(ma.rows() + mb.rows(), ma.cols());
+    both << ma, mb;
+    std::size_t c = 0;
+    for (const std::vector<int>& g : equal_curves(both, drawn)) {
+      const std::string nm = names[static_cast<std::size_t>(g.front())], label = names_of(model, g, " = ");
       const std::string colour = colours[c++ % std::size(colours)];
-      spec.series.push_back({"t", fmt::format("{}_lq_{}", prefix, nm), nm + " LQ", "dashed", colour});
-      spec.series.push_back({"t", fmt::format("{}_other_{}", prefix, nm), nm + " " + what, "solid", colour});
+      spec.series.push_back({"t", fmt::format("{}_lq_{}", prefix, nm), label + " LQ", "dashed", colour});
+      spec.series.push_back({"t", fmt::format("{}_other_{}", prefix, nm), label + " " + what, "solid", colour});
     }
     std::string note = numbers;
     if (!small.empty()) note += fmt::format(" Below {} {} in both plans, not drawn: {}.", floor, unit, join(small, ", "));
