@@ -103,7 +103,11 @@ struct CollocationOptions {
   /// \f$ \dot q^2 / \varepsilon \f$ moderate for the quasi-Newton Hessian.
   double power_smoothing = 1.0;
   double tolerance = 1e-8;             ///< Ipopt `tol` (scaled KKT error)
-  double constraint_tolerance = 1e-9;  ///< Ipopt `constr_viol_tol` and `acceptable_constr_viol_tol` (unscaled max |g|)
+  /// Ipopt `constr_viol_tol` and `acceptable_constr_viol_tol`. Ipopt 3.11 appears to test it
+  /// on its scaled problem (dynamics rows divided by each coordinate's largest |tau| in the
+  /// guess, see CollocationNlp::get_scaling_parameters): CollocationResult::constraint_violation,
+  /// unscaled, can exceed it by that factor (seen 5.8e-7 N m on the chin-up, bar forces ~700 N).
+  double constraint_tolerance = 1e-9;
   int max_iterations = 3000;           ///< Ipopt `max_iter`
   int print_level = 0;                 ///< Ipopt `print_level` (0: Ipopt prints nothing, its banner included)
   /// Further Ipopt options by name, set after the ones above (so they can override them).
