@@ -45,6 +45,16 @@ endif()
 mbgen_add_model(mbgen_chain24 MODEL models/planar_chain24.urdf NAME chain24 PARAMS symbolic)
 mbgen_add_model(mbgen_tree28 MODEL models/random_tree28.urdf NAME tree28)
 target_link_libraries(mbgen_tests PRIVATE mbgen_chain24 mbgen_tree28)
+# Small random 3D trees of random-urdf.py (prismatic and fixed joints, branches, shuffled
+# document order; the command is in each file), one also with symbolic parameters (so
+# that a test can change a body's inertia): generated_derivatives_test and
+# generated_regressor_test hold the emitted derivatives and regressor to references.
+foreach(n 5 7 9)
+  mbgen_add_model(mbgen_tree${n} MODEL models/random_tree${n}.urdf NAME tree${n})
+  target_link_libraries(mbgen_tests PRIVATE mbgen_tree${n})
+endforeach()
+mbgen_add_model(mbgen_tree7_sym MODEL models/random_tree7.urdf NAME tree7_sym PARAMS symbolic)
+target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,

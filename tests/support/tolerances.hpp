@@ -167,4 +167,37 @@ inline constexpr double kEnergyDrift = 1e-8;
 /// work (seen 2.6e-3 J, 6e-5 relative); a missing term would be O(1) relative.
 inline constexpr double kWorkTrapezoid = 1e-3;
 
+// emitted derivatives and regressor (generated_derivatives_test, generated_regressor_test)
+
+/// First step of the Ridders-extrapolated central differences (derivative_checks.hpp),
+/// scaled by 1 + |x_k|: large enough that round-off eps |f| / h stays ~1e-14 relative on
+/// the first rounds; the tableau shrinks it 1.4-fold per round (to 0.005 after ten) and
+/// extrapolates the h^2, h^4, ... truncation terms away, keeping per entry the estimate
+/// whose neighbours agree best.
+inline constexpr double kRiddersFirstStep = 0.1;
+
+/// The emitted derivatives against those extrapolated differences, relative to the scale
+/// of the matrix (derivative_checks.hpp relative_to_scale): the bar of issue 16. The
+/// extrapolation's own error is ~1e-10 of the scale on smooth O(1) functions (seen
+/// SEEN_FD), while a missing chain-rule term is O(1) relative.
+inline constexpr double kDerivativeVsCentralDifferences = 1e-6;
+
+/// The emitted partials of tau against AutoDiff through the emitted inverse_dynamics (and
+/// d tau / d qdd against mass_matrix), relative to the matrix scale: two exact derivatives
+/// rounded along different expression trees, a few ulp of the largest products summed
+/// (seen SEEN_ID_AD); the bar of issue 16.
+inline constexpr double kDerivativeVsAutoDiff = 1e-12;
+
+/// The emitted partials of qdd = M^-1 (tau - V - G) against AutoDiff through the emitted
+/// forward_dynamics, relative to the matrix scale: SEEN_FD_AD.
+inline constexpr double kForwardDerivativeVsAutoDiff = 1e-12;
+
+/// max |dqdd_dtau M - I|: a backward-stable L^T D L inverse leaves eps cond(M)
+/// (SEEN_INV).
+inline constexpr double kMassInverse = 1e-10;
+
+/// qdd of forward_dynamics_derivatives against forward_dynamics, relative to 1 + |qdd|_inf:
+/// the same factorisation and solve (SEEN_QDD).
+inline constexpr double kSameForwardDynamics = 1e-12;
+
 }  // namespace mbgen::tol
