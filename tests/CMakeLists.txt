@@ -49,12 +49,19 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_chain24 mbgen_tree28)
 # document order; the command is in each file), one also with symbolic parameters (so
 # that a test can change a body's inertia): generated_derivatives_test and
 # generated_regressor_test hold the emitted derivatives and regressor to references.
-foreach(n 5 7 9)
+foreach(n 5 6 7)
   mbgen_add_model(mbgen_tree${n} MODEL models/random_tree${n}.urdf NAME tree${n})
   target_link_libraries(mbgen_tests PRIVATE mbgen_tree${n})
 endforeach()
 mbgen_add_model(mbgen_tree7_sym MODEL models/random_tree7.urdf NAME tree7_sym PARAMS symbolic)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym)
+# These instantiate the large emitted derivative functions for many models, in double and
+# with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
+# compiler error in gimple_duplicate_bb on one), seconds at -O0, where they still run in
+# well under a second; the checks are numerical, not timings.
+set_source_files_properties(generated_derivatives_test.cpp generated_derivatives_random_test.cpp
+  generated_derivatives_tree7_test.cpp generated_derivatives_loop_test.cpp generated_regressor_test.cpp
+  PROPERTIES COMPILE_OPTIONS -O0)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,

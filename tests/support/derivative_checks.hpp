@@ -22,11 +22,13 @@ namespace mbgen::test {
 
 // One generated header seen through static functions, so the checks are written once:
 // NAME::id/fd take Eigen vectors of any scalar (double or AutoDiffScalar), the rest
-// double. The variadic tail is the trailing Parameters argument of a symbolic header
+// double. FILE is the model file the header was generated from, relative to the source
+// folder. The variadic tail is the trailing Parameters argument of a symbolic header
 // (", params") or empty (numeric header).
-#define MBGEN_TEST_HEADER(NAME, NS, ...)                                                              \
+#define MBGEN_TEST_HEADER(NAME, NS, FILE, ...)                                                        \
   struct NAME {                                                                                       \
     static constexpr const char* kName = #NAME;                                                      \
+    static constexpr const char* kModelFile = FILE;                                                   \
     static constexpr int kDof = NS::kDof;                                                             \
     static constexpr int kParameters = NS::kInertialParameters;                                       \
     using Vec = Eigen::Matrix<double, kDof, 1>;                                                       \

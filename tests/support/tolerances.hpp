@@ -200,4 +200,9 @@ inline constexpr double kMassInverse = 1e-10;
 /// the same factorisation and solve (SEEN_QDD).
 inline constexpr double kSameForwardDynamics = 1e-12;
 
+/// Y pi against the emitted inverse_dynamics, and Y_b dpi_b against tau(p') - tau(p), relative
+/// to |tau|_inf: two exact expressions of tau rounded along different trees (seen SEEN_REG);
+/// the bar of issue 16.
+inline constexpr double kRegressor = 1e-12;
+
 }  // namespace mbgen::tol
