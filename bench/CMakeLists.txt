@@ -37,7 +37,7 @@ foreach(n IN LISTS MBGEN_BENCH_CHAINS)
     COMMAND make_chain_urdf ${n} ${urdf}
     DEPENDS make_chain_urdf VERBATIM)
   set(outputs ${chain_gen_dir}/chain${n}.hpp)
-  foreach(q model_info mass_matrix coriolis gravity inverse_dynamics bias forward_dynamics)
+  foreach(q model_info mass_matrix coriolis gravity inverse_dynamics bias forward_dynamics derivatives regressor)
     list(APPEND outputs ${chain_gen_dir}/chain${n}/${q}.hpp)
   endforeach()
   add_custom_command(OUTPUT ${outputs}
@@ -67,6 +67,19 @@ endif()
 target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_models
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
+# The emitted derivatives against central differences, AutoDiff and MuJoCo's
+# mjd_transitionFD: chinup14 (generated/), the 32-dof chain and a random 7-dof 3D arm with
+# general axes and offsets (random-urdf.py, command in the file).
+mbgen_add_model(mbgen_bench_arm7 MODEL models/arm7.urdf NAME arm7)
+add_executable(derivatives_bench derivatives_bench.cpp mujoco_peer.cpp)
+add_dependencies(derivatives_bench bench_chain_headers)
+target_include_directories(derivatives_bench PRIVATE ${chain_gen_dir})
+target_include_directories(derivatives_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_compile_definitions(derivatives_bench PRIVATE
+  MBGEN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBGEN_BENCH_CHAIN_DIR="${chain_dir}")
+target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_arm7 mbgen_bench_models
+  benchmark::benchmark ${MUJOCO_LIBRARY} mbgen_warnings)
+
 # chinup14 with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated under its own name
 # (the macro changes the inline functions) and built with -mavx2 in its own file; timed as
 # "Q/chinup14/mbgen_sleef" beside the default headers when SLEEF and AVX2 are available.
@@ -88,7 +101,10 @@ if(MBGEN_BUILD_TESTS)
   # every benchmark once, a few iterations: catches breakage, measures nothing
   add_test(NAME peers_bench_smoke COMMAND peers_bench --benchmark_min_time=0.0001)
   add_test(NAME derivation_bench_smoke COMMAND derivation_bench 1)
-  set_tests_properties(peers_bench_smoke derivation_bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
+  # the derivatives' cross-check alone, then every benchmark once
+  add_test(NAME derivatives_bench_crosscheck COMMAND derivatives_bench --benchmark_filter=^$)
+  add_test(NAME derivatives_bench_smoke COMMAND derivatives_bench --benchmark_min_time=0.0001)
+  set_tests_properties(peers_bench_smoke derivation_bench_smoke derivatives_bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
 endif()
 # Wall time of forward simulations (runtime/mbgen/simulate.hpp).
 add_executable(simulate_bench simulate_bench.cpp)

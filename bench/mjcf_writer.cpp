@@ -31,7 +31,7 @@ bool massless(const Body& b) { return b.mass == 0.0 && b.inertia.isZero(0.0); }
 
 class Writer {
  public:
-  explicit Writer(const Model& m) : m_(m), children_(m.bodies.size()) {
+  Writer(const Model& m, bool motors) : m_(m), motors_(motors), children_(m.bodies.size()) {
     for (std::size_t j = 0; j < m.joints.size(); ++j)
       children_[static_cast<std::size_t>(m.joints[j].parent)].push_back(static_cast<int>(j));
   }
@@ -44,7 +44,14 @@ class Writer {
     out_ += "    <flag contact=\"disable\" constraint=\"disable\" passive=\"disable\"/>\n  </option>\n";
     out_ += "  <worldbody>\n";
     for (int j : children_[0]) body(j, 2);
-    out_ += "  </worldbody>\n</mujoco>\n";
+    out_ += "  </worldbody>\n";
+    if (motors_) {
+      out_ += "  <actuator>\n";
+      for (const std::string& name : m_.coordinate_names())
+        out_ += fmt::format("    <motor name=\"{}\" joint=\"{}\" gear=\"1\" ctrllimited=\"false\"/>\n", name, name);
+      out_ += "  </actuator>\n";
+    }
+    out_ += "</mujoco>\n";
     return out_;
   }
 
@@ -94,12 +101,13 @@ class Writer {
   const Joint& joint(int j) const { return m_.joints[static_cast<std::size_t>(j)]; }
 
   const Model& m_;
+  bool motors_;
   std::vector<std::vector<int>> children_;
   std::string out_;
 };
 
 }  // namespace
 
-std::string to_mjcf(const Model& model) { return Writer(model).run(); }
+std::string to_mjcf(const Model& model, bool motors) { return Writer(model, motors).run(); }
 
 }  // namespace mbgen::bench

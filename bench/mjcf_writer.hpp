@@ -20,7 +20,9 @@ namespace mbgen::bench {
 /// constraints and passive forces disabled, no geoms (pure rigid-body dynamics).
 /// MuJoCo joint names are the model's joint names (map dofs by name).
 /// \param model: a validated model whose massless non-root bodies have exactly one child
+/// \param motors: also one motor (gear 1, no control limits) per coordinate, in q order, so
+/// that ctrl = tau (for the transition derivatives' B = d x' / d ctrl)
 /// \throws std::invalid_argument for a massless body on a movable joint that cannot be folded
-std::string to_mjcf(const Model& model);
+std::string to_mjcf(const Model& model, bool motors = false);
 
 }  // namespace mbgen::bench

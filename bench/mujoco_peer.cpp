@@ -9,8 +9,8 @@
 
 namespace mbgen::bench {
 
-MujocoPeer::MujocoPeer(const Model& model) {
-  const std::string xml = to_mjcf(model);
+MujocoPeer::MujocoPeer(const Model& model, bool motors) {
+  const std::string xml = to_mjcf(model, motors);
   const char* file = "model.xml";
   auto vfs = std::make_unique<mjVFS>();  // about 2 MB: not on the stack
   mj_defaultVFS(vfs.get());
@@ -32,6 +32,8 @@ MujocoPeer::MujocoPeer(const Model& model) {
   dense_.resize(static_cast<std::size_t>(m_->nv * m_->nv));
   result_.resize(m_->nv);
   mass_.resize(m_->nv, m_->nv);
+  a_.resize(static_cast<std::size_t>(4 * m_->nv * m_->nv));
+  b_.resize(static_cast<std::size_t>(2 * m_->nv * m_->nu));
 }
 
 MujocoPeer::~MujocoPeer() {
@@ -90,6 +92,33 @@ const Eigen::VectorXd& MujocoPeer::forward_dynamics(const Eigen::VectorXd& q, co
   load(d_->qfrc_applied, tau);
   mj_forward(m_, d_);
   return store(d_->qacc);
+}
+
+void MujocoPeer::transition_fd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
+                               double eps) {
+  if (m_->nu != m_->nv) throw std::logic_error("MujocoPeer::transition_fd needs a motor per coordinate");
+  load(d_->qpos, q);
+  load(d_->qvel, qd);
+  for (Eigen::Index k = 0; k < tau.size(); ++k) d_->ctrl[k] = tau[k];  // motors are in q order
+  mjd_transitionFD(m_, d_, eps, 1, a_.data(), b_.data(), nullptr, nullptr);
+}
+
+std::array<Eigen::MatrixXd, 3> MujocoPeer::derivatives_from_transition() const {
+  const int nv = m_->nv;
+  const double h = m_->opt.timestep;
+  std::array<Eigen::MatrixXd, 3> r{Eigen::MatrixXd(nv, nv), Eigen::MatrixXd(nv, nv), Eigen::MatrixXd(nv, nv)};
+  // A and B are row-major; row nv + i of A is d qvel'_i
+  const auto a = [&](int row, int col) { return a_[static_cast<std::size_t>(row * 2 * nv + col)]; };
+  for (int i = 0; i < nv; ++i) {
+    const int ri = dof_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < nv; ++j) {
+      const int cj = dof_[static_cast<std::size_t>(j)];
+      r[0](i, j) = a(nv + ri, cj) / h;
+      r[1](i, j) = (a(nv + ri, nv + cj) - (i == j ? 1.0 : 0.0)) / h;
+      r[2](i, j) = b_[static_cast<std::size_t>((nv + ri) * nv + j)] / h;
+    }
+  }
+  return r;
 }
 
 }  // namespace mbgen::bench

@@ -137,6 +137,7 @@ def main():
         ratio_tables(out, times, v)
     scaling(out, r)
     targets(out, r, variants)
+    derivatives(out, r)
     open(args.out, "w").write("\n".join(out) + "\n")
     if args.readme:
         readme_summary(args.readme, variants)
@@ -286,6 +287,92 @@ def targets(out, r, variants):
             "yes" if min(p[1] for p in sy) >= 100 else "**no**"))
     comp = statistics.median(g["compile"][0]["wall_s"])
     out.append("| chinup14 header compiles <= 10 s at -O2 | %.2f s | %s |" % (comp, "yes" if comp <= 10 else "**no**"))
+
+
+DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"), ("chain32", "chain32 (32-dof planar)")]
+# (model, quantity, limit in ns) of issue 16, on this machine at -O2
+DERIVATIVE_TARGETS = [("chinup14", "dID", 1000), ("chinup14", "dFD", 2500), ("arm7", "dID", 1000), ("arm7", "dFD", 2000)]
+
+
+def derivatives(out, r):
+    """The derivatives table (derivatives_bench, -O2) and the emitted op counts with their growth."""
+    path = os.path.join(r, "derivatives_O2.json")
+    if os.path.exists(path):
+        ctx, t = load_bench(path)
+        flags = open(os.path.join(r, "flags_derivatives_O2.txt")).read().strip().replace("\n", "; ")
+        load = open(os.path.join(r, "load_derivatives_O2.txt")).read().strip().replace("\n", " -> ")
+        out.append("\n### Derivatives of the dynamics (derivatives_bench, -O2)\n")
+        out.append("`bench/derivatives_bench`: d tau / d(q, qd) (\"dID\", both matrices) and d qdd / d(q, qd, tau) "
+                   "(\"dFD\", with qdd and M^-1) by (a) the emitted `inverse_dynamics_derivatives` / "
+                   "`forward_dynamics_derivatives`, (b) central differences of the emitted `inverse_dynamics` / "
+                   "`forward_dynamics` (h = cbrt(eps) (1 + |x_k|), 4 n resp. 6 n calls), (c) forward-mode "
+                   "`Eigen::AutoDiffScalar` with fixed-size derivative vectors (2 n resp. 3 n directions, one pass) "
+                   "through the same functions, (d) MuJoCo 2.2.2 `mjd_transitionFD` (centered, eps 1e-6: the "
+                   "Jacobians of one Euler step, from which d qdd / d(q, qd, tau) follow; one motor per joint for "
+                   "ctrl = tau; MuJoCo has no inverse-dynamics derivative in 2.2.2, so no dID entry). Same process, "
+                   "16 seeded states cycled, every method cross-checked against the emitted matrices before timing "
+                   "(see `results/derivatives_O2.txt`). Cells: median CPU ns of the repetitions (cv); ratio = "
+                   "method / emitted.\n")
+        out.append("Flags: `%s`. Load average (start -> end): %s.\n" % (flags, load))
+        out.append("| model | ID ns | FD ns | dID emitted ns | dID / ID | dID central diff. ns (ratio) | "
+                   "dID AutoDiff ns (ratio) | dFD emitted ns | dFD / FD | dFD central diff. ns (ratio) | "
+                   "dFD AutoDiff ns (ratio) | dFD MuJoCo mjd_transitionFD ns (ratio) |")
+        out.append("|" + "---|" * 12)
+        for m, label in DERIVATIVE_MODELS:
+            g = lambda k: t.get("%s/%s/%s" % (k.split(":")[0], m, k.split(":")[1]))
+            i, f, di, df = g("ID:emitted"), g("FD:emitted"), g("dID:emitted"), g("dFD:emitted")
+            if not di:
+                continue
+            def vs(stat, base):
+                return "%s (%.1fx)" % (cell(stat), stat[0] / base[0]) if stat else "n/a"
+            out.append("| %s | %s | %s | %s | %.1f | %s | %s | %s | %.1f | %s | %s | %s |" % (
+                label, cell(i), cell(f), cell(di), di[0] / i[0], vs(g("dID:central_differences"), di),
+                vs(g("dID:autodiff"), di), cell(df), df[0] / f[0], vs(g("dFD:central_differences"), df),
+                vs(g("dFD:autodiff"), df), vs(g("dFD:mujoco_transitionFD"), df)))
+        out.append("\n| target (issue 16, -O2) | measured | holds |")
+        out.append("|---|---|---|")
+        for m, q, limit in DERIVATIVE_TARGETS:
+            mine = t.get("%s/%s/emitted" % (q, m))
+            if mine:
+                out.append("| %s %s <= %.1f us | %.3f us | %s |" % (m, q, limit / 1000, mine[0] / 1000,
+                                                                  "yes" if mine[0] <= limit else "**no**"))
+        for m, _ in DERIVATIVE_MODELS:
+            for q in ("dID", "dFD"):
+                mine = t.get("%s/%s/emitted" % (q, m))
+                fd, ad = t.get("%s/%s/central_differences" % (q, m)), t.get("%s/%s/autodiff" % (q, m))
+                if mine and fd:
+                    out.append("| %s %s >= 10x faster than central differences | %.1fx | %s |" % (
+                        m, q, fd[0] / mine[0], "yes" if fd[0] >= 10 * mine[0] else "**no**"))
+                if mine and ad:
+                    out.append("| %s %s >= 5x faster than AutoDiff | %.1fx | %s |" % (
+                        m, q, ad[0] / mine[0], "yes" if ad[0] >= 5 * mine[0] else "**no**"))
+    path = os.path.join(r, "derivative_ops.json")
+    if not os.path.exists(path):
+        return
+    d = json.load(open(path))
+    fns = [("inverse_dynamics", "ID"), ("forward_dynamics", "FD"), ("inverse_dynamics_derivatives", "dID"),
+           ("forward_dynamics_derivatives", "dFD"), ("regressor", "Y")]
+    out.append("\n### Emitted operation counts of the derivatives (`bench/derivative_ops.py`)\n")
+    out.append("Flops = add + mul + div from the header banner (trig apart: the sin and cos of the hinges, shared by "
+               "all functions). Planar chains as the benchmarks' (`make_chain_urdf`), 3D chains from "
+               "`random-urdf.py --seed N --dof N` without prismatic or fixed joints (general axes). For N above "
+               "20 dof on chains the forward dynamics (and its derivatives) are loops, counted for the tree.\n")
+    out.append("| model | dof | " + " | ".join("%s flops" % l for _, l in fns) + " | trig | dID / ID | dFD / FD |")
+    out.append("|" + "---|" * (len(fns) + 5))
+    for row in d["rows"]:
+        o = row["ops"]
+        out.append("| %s | %d | %s | %d | %.1f | %.1f |" % (
+            row["name"], row["dof"], " | ".join(str(flops(o[f])) for f, _ in fns), o["inverse_dynamics"]["trig"],
+            flops(o["inverse_dynamics_derivatives"]) / flops(o["inverse_dynamics"]),
+            flops(o["forward_dynamics_derivatives"]) / flops(o["forward_dynamics"])))
+    out.append("\nGrowth: log-log slope of flops against N over N = %s.\n" % ", ".join(str(n) for n in d["sizes"]))
+    out.append("| family | " + " | ".join(l for _, l in fns) + " |")
+    out.append("|" + "---|" * (len(fns) + 1))
+    for kind in ("planar chain", "random 3D chain"):
+        rows = sorted((x for x in d["rows"] if x["kind"] == kind), key=lambda x: x["dof"])
+        out.append("| %s | %s |" % (kind, " | ".join("%.2f" % fit_exponent([x["dof"] for x in rows],
+                                                                           [flops(x["ops"][f]) for x in rows])
+                                                     for f, _ in fns)))
 
 
 if __name__ == "__main__":
