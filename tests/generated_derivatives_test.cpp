@@ -54,7 +54,7 @@ TEST(GeneratedDerivativesSymbolic, AgreeWithNumericHeader) {
     const double e[] = {mbgen::test::relative_to_scale(fsym.qdd, fnum.qdd), mbgen::test::relative_to_scale(fsym.dqdd_dq, fnum.dqdd_dq),
                         mbgen::test::relative_to_scale(fsym.dqdd_dqd, fnum.dqdd_dqd),
                         mbgen::test::relative_to_scale(fsym.dqdd_dtau, fnum.dqdd_dtau)};
-    for (double x : e) EXPECT_LE(x, mbgen::tol::kForwardDerivativeVsAutoDiff) << "forward_dynamics_derivatives";
+    for (double x : e) EXPECT_LE(x, mbgen::tol::kSymbolicVsNumericForwardDerivatives) << "forward_dynamics_derivatives";
     worst = std::max({worst, eq, eqd, e[0], e[1], e[2], e[3]});
   }
   std::ostringstream text;

@@ -28,9 +28,9 @@ namespace mbgen::test {
 #define MBGEN_TEST_HEADER(NAME, NS, FILE, ...)                                                        \
   struct NAME {                                                                                       \
     static constexpr const char* kName = #NAME;                                                      \
-    static constexpr const char* kModelFile = FILE;                                                   \
+    [[maybe_unused]] static constexpr const char* kModelFile = FILE;                                                   \
     static constexpr int kDof = NS::kDof;                                                             \
-    static constexpr int kParameters = NS::kInertialParameters;                                       \
+    [[maybe_unused]] static constexpr int kParameters = NS::kInertialParameters;                                       \
     using Vec = Eigen::Matrix<double, kDof, 1>;                                                       \
     template <class V>                                                                                \
     static auto id(const V& q, const V& qd, const V& qdd) {                                           \
@@ -53,8 +53,8 @@ namespace mbgen::test {
     static auto inertial_parameters() {                                                               \
       return [](int, const auto&... p) { return NS::inertial_parameters(p...); }(0 __VA_ARGS__);     \
     }                                                                                                 \
-    static constexpr const auto& kMovingBodies = NS::kMovingBodies;                                   \
-    static constexpr const auto& kBodyNames = NS::kBodyNames;                                         \
+    [[maybe_unused]] static constexpr const auto& kMovingBodies = NS::kMovingBodies;                                   \
+    [[maybe_unused]] static constexpr const auto& kBodyNames = NS::kBodyNames;                                         \
   }
 
 template <int N>

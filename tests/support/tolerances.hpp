@@ -170,39 +170,48 @@ inline constexpr double kWorkTrapezoid = 1e-3;
 // emitted derivatives and regressor (generated_derivatives_test, generated_regressor_test)
 
 /// First step of the Ridders-extrapolated central differences (derivative_checks.hpp),
-/// scaled by 1 + |x_k|: large enough that round-off eps |f| / h stays ~1e-14 relative on
-/// the first rounds; the tableau shrinks it 1.4-fold per round (to 0.005 after ten) and
-/// extrapolates the h^2, h^4, ... truncation terms away, keeping per entry the estimate
-/// whose neighbours agree best.
-inline constexpr double kRiddersFirstStep = 0.1;
+/// scaled by 1 + |x_k|: round-off eps |f| / h stays ~1e-14 relative on the first rounds;
+/// the tableau shrinks it 1.4-fold per round (to 5e-4 after ten) and extrapolates the h^2,
+/// h^4, ... truncation terms away, keeping per entry the estimate whose neighbours agree
+/// best. 0.1 was too large for forward dynamics: near a badly conditioned M, qdd changes
+/// over less than 0.1 rad and the tableau agreed on wrong values (1e-2 off on arm3d).
+inline constexpr double kRiddersFirstStep = 0.01;
 
 /// The emitted derivatives against those extrapolated differences, relative to the scale
 /// of the matrix (derivative_checks.hpp relative_to_scale): the bar of issue 16. The
-/// extrapolation's own error is ~1e-10 of the scale on smooth O(1) functions (seen
-/// SEEN_FD), while a missing chain-rule term is O(1) relative.
+/// extrapolation's own error: seen at most 3.1e-12 for d tau and 2.8e-10 for d qdd
+/// (chinup14_sym, cond(M) ~ 1e5), while a missing chain-rule term is O(1) relative.
 inline constexpr double kDerivativeVsCentralDifferences = 1e-6;
 
 /// The emitted partials of tau against AutoDiff through the emitted inverse_dynamics (and
 /// d tau / d qdd against mass_matrix), relative to the matrix scale: two exact derivatives
 /// rounded along different expression trees, a few ulp of the largest products summed
-/// (seen SEEN_ID_AD); the bar of issue 16.
+/// (seen at most 9.1e-16); the bar of issue 16.
 inline constexpr double kDerivativeVsAutoDiff = 1e-12;
 
 /// The emitted partials of qdd = M^-1 (tau - V - G) against AutoDiff through the emitted
-/// forward_dynamics, relative to the matrix scale: SEEN_FD_AD.
+/// forward_dynamics, relative to the matrix scale: the same factorisation of M in both, so
+/// round-off is amplified alike; seen at most 2.3e-13 (chinup14_sym, chain24); the bar of
+/// issue 16.
 inline constexpr double kForwardDerivativeVsAutoDiff = 1e-12;
 
-/// max |dqdd_dtau M - I|: a backward-stable L^T D L inverse leaves eps cond(M)
-/// (SEEN_INV).
-inline constexpr double kMassInverse = 1e-10;
+/// forward_dynamics_derivatives of the symbolic-parameter header at its defaults against the
+/// numeric header of the same model, relative to the matrix scale: the numeric header folds
+/// the parameters into constants, and those ulp-level differences in M and tau reach qdd
+/// times cond(M) (chinup14 ~ 1e5), so ~eps cond(M) = 2e-11; seen 1.9e-11.
+inline constexpr double kSymbolicVsNumericForwardDerivatives = 1e-10;
+
+/// max |dqdd_dtau M - I|: a backward-stable L^T D L inverse leaves ~n eps cond(M); seen
+/// 4.0e-11 on the 24-dof chain and 2.7e-11 on chinup14 (cond(M) ~ 1e5 at random states).
+inline constexpr double kMassInverse = 1e-9;
 
 /// qdd of forward_dynamics_derivatives against forward_dynamics, relative to 1 + |qdd|_inf:
-/// the same factorisation and solve (SEEN_QDD).
+/// the same factorisation and solve (seen bitwise equal).
 inline constexpr double kSameForwardDynamics = 1e-12;
 
 /// Y pi against the emitted inverse_dynamics, and Y_b dpi_b against tau(p') - tau(p), relative
-/// to |tau|_inf: two exact expressions of tau rounded along different trees (seen SEEN_REG);
-/// the bar of issue 16.
+/// to |tau|_inf: two exact expressions of tau rounded along different trees (seen at most
+/// 7.3e-16); the bar of issue 16.
 inline constexpr double kRegressor = 1e-12;
 
 }  // namespace mbgen::tol
