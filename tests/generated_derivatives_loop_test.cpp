@@ -1,10 +1,14 @@
-// The emitted derivatives of the 24-dof planar chain (tests/models/planar_chain24.urdf,
-// symbolic parameters), whose forward_dynamics and forward_dynamics_derivatives are
-// emitted as loops over M's packed rows, against central differences and AutoDiff of the
-// same header (derivative_tests.hpp).
+// The emitted derivatives of the two loop forms, against central differences and AutoDiff
+// of the same header (derivative_tests.hpp): the 24-dof planar chain
+// (tests/models/planar_chain24.urdf, symbolic parameters), whose forward_dynamics and
+// forward_dynamics_derivatives are loops over M's packed rows, and the random 3D tree of
+// 28 dof (tests/models/random_tree28.urdf), whose inverse_dynamics_derivatives and
+// regressor are loops over inverse_dynamics_directional and inverse_dynamics_from_parameters
+// (derivative_form).
 #include "derivative_tests.hpp"
 
 #include "chain24.hpp"
+#include "tree28.hpp"
 
 namespace {
 
@@ -15,6 +19,9 @@ const auto& chain24_parameters() {
 
 MBGEN_TEST_HEADER(chain24, mbgen::models::chain24, "tests/models/planar_chain24.urdf", , chain24_parameters());
 
-INSTANTIATE_TYPED_TEST_SUITE_P(LoopForm, GeneratedDerivatives, ::testing::Types<chain24>, HeaderName);
+MBGEN_TEST_HEADER(tree28, mbgen::models::tree28, "tests/models/random_tree28.urdf", );
+
+using LoopModels = ::testing::Types<chain24, tree28>;
+INSTANTIATE_TYPED_TEST_SUITE_P(LoopForm, GeneratedDerivatives, LoopModels, HeaderName);
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "arm2.hpp"
 #include "arm3d.hpp"
 #include "chain24.hpp"
+#include "tree28.hpp"
 #include "chain3_constrained.hpp"
 #include "chinup14.hpp"
 #include "chinup14_sym.hpp"
@@ -60,9 +61,10 @@ MBGEN_TEST_HEADER(tree7, mbgen::models::tree7, "tests/models/random_tree7.urdf",
 MBGEN_TEST_HEADER(tree7_sym, mbgen::models::tree7_sym, "tests/models/random_tree7.urdf", , tree7_sym_parameters());
 MBGEN_TEST_HEADER(tree6, mbgen::models::tree6, "tests/models/random_tree6.urdf", );
 MBGEN_TEST_HEADER(chain24, mbgen::models::chain24, "tests/models/planar_chain24.urdf", , chain24_parameters());
+MBGEN_TEST_HEADER(tree28, mbgen::models::tree28, "tests/models/random_tree28.urdf", );  // the regressor's loop form
 
 using All = ::testing::Types<arm2, arm3d, leg3, chinup14, chinup14_sym, winter_leg, chain3_constrained, tree5, tree7,
-                             tree7_sym, tree6, chain24>;
+                             tree7_sym, tree6, chain24, tree28>;
 
 struct HeaderName {
   template <class H>

@@ -108,8 +108,9 @@ InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& sm, cons
   return r;
 }
 
-DerivativeForm derivative_form(const Model& model) {
-  return model.dof() <= kMaxUnrolledDerivativeDof ? DerivativeForm::kUnrolled : DerivativeForm::kLoop;
+DerivativeForm derivative_form(const Model& model, long inverse_dynamics_flops) {
+  return static_cast<long>(model.dof()) * inverse_dynamics_flops <= kMaxUnrolledDerivativeWork ? DerivativeForm::kUnrolled
+                                                                                            : DerivativeForm::kLoop;
 }
 
 }  // namespace mbgen

@@ -43,12 +43,16 @@ InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& model, c
 /// grows as n instead of n^2.
 enum class DerivativeForm { kUnrolled, kLoop };
 
-/// Most coordinates for which the derivative functions are unrolled: the unrolled
-/// Jacobians grow as about 2n times the inverse dynamics (chinup14: 9x, 14 dof), which
-/// at 44 dof is 240 000 operations and past the temporaries limit at 64.
-inline constexpr int kMaxUnrolledDerivativeDof = 20;
+/// Largest n times the inverse dynamics' flops for which the derivative functions are
+/// unrolled. The unrolled Jacobians cost a few times n/2 inverse dynamics (chinup14: 9x
+/// at 14 dof, 5 400; the 32-dof planar chain: 30x, 32 800; a 7-dof 3D arm: 8x, 13 800),
+/// the loops 2n directional derivatives of 2.2-2.4 inverse dynamics each: unrolled is
+/// 5-7x faster there. A random 3D tree of 28 dof (215 000) is past it, where the unrolled
+/// Jacobians reach 150 000 operations (44 dof: 240 000; past the temporaries limit at 64).
+inline constexpr long kMaxUnrolledDerivativeWork = 60000;
 
-DerivativeForm derivative_form(const Model& model);
+/// kUnrolled when n * inverse_dynamics_flops <= kMaxUnrolledDerivativeWork, else kLoop.
+DerivativeForm derivative_form(const Model& model, long inverse_dynamics_flops);
 
 /// What the forward dynamics' derivatives are computed from, at qdd = FD(q, qd, tau):
 /// differentiating \f$\tau(q, \dot q, \ddot q(q, \dot q, \tau)) = \tau\f$ gives

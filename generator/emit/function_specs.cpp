@@ -148,7 +148,11 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
 
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program) {
   const int n = sm.dof();
-  const bool unrolled = derivative_form(sm.model()) == DerivativeForm::kUnrolled;
+  std::vector<Output> id_outputs;
+  for (std::size_t k = 0; k < d.inverse_dynamics.size(); ++k)
+    if (!d.inverse_dynamics[k].is_zero()) id_outputs.push_back({std::to_string(k), d.inverse_dynamics[k]});
+  const OpCount id_ops = count_ops(program, id_outputs);
+  const bool unrolled = derivative_form(sm.model(), id_ops.adds + id_ops.muls + id_ops.divs) == DerivativeForm::kUnrolled;
   std::vector<FunctionSpec> specs;
 
   // the directional derivative, and the inverse dynamics of the inertial parameters

@@ -467,13 +467,11 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   }
 
   // templates, read once; their bytes go into the banner hash
-  const bool loop = forward_dynamics_form(model) == ForwardDynamicsForm::kLoop;
-  const bool derivative_loops = derivative_form(model) == DerivativeForm::kLoop;
-  std::vector<std::string> template_names{
+  // (the derivative functions' form depends on the derived inverse dynamics: all their templates)
+  const std::vector<std::string> template_names{
       "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "function.in", "array_function.in",
-      "struct_function.in", forward_dynamics_template(model),
-      loop || derivative_loops ? "forward_dynamics_derivatives_loop.in" : "forward_dynamics_derivatives.in"};
-  if (derivative_loops) template_names.insert(template_names.end(), {"inverse_dynamics_derivatives_loop.in", "regressor_loop.in"});
+      "struct_function.in", forward_dynamics_template(model), "forward_dynamics_derivatives.in",
+      "forward_dynamics_derivatives_loop.in", "inverse_dynamics_derivatives_loop.in", "regressor_loop.in"};
   // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
