@@ -34,8 +34,11 @@ std::vector<double> column(const Eigen::MatrixXd& m, int k) {
 
 // a coordinate "does not move" when its range over the plan is below this (rad or m)
 constexpr double kStill = 1e-9;
-// two curves are drawn as one when they differ by less than this (their units)
-constexpr double kSameCurve = 1e-9;
+// two curves are drawn as one when they differ by less than this, relative to 1 + their
+// largest value: far below what a plot can show, and above the solver's tolerance (the
+// collocation plan's left and right legs differ by ~6e-6 N m of 37, which drawn apart
+// would hide one curve under the other)
+constexpr double kSameCurve = 1e-6;
 
 bool moves(const Eigen::MatrixXd& m, int k) { return m.col(k).maxCoeff() - m.col(k).minCoeff() > kStill; }
 
