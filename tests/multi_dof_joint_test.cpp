@@ -82,38 +82,40 @@ TEST(MultiDofJoint, Free2dIsTheThreeJointsWrittenOut) {
   expect_same_dynamics(m, load("free2d_walker_explicit.yaml"));
 }
 
-TEST(MultiDofJoint, GeneratedHeadersMatchNewtonEuler) {
+// a generated header's ID, M and FD against the numeric Newton-Euler at seeded states;
+// id, mass and fd are the header's functions, N its kDof
+template <int N, class Id, class Mass, class Fd>
+void expect_header_matches(const mbgen::Model& m, const Id& id, const Mass& mass, const Fd& fd) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::Matrix<double, N, 1> q, qd, qdd;
+    for (int k = 0; k < N; ++k) {
+      q[k] = 2.0 * u(rng);
+      qd[k] = u(rng);
+      qdd[k] = u(rng);
+    }
+    const Eigen::VectorXd tau = mbgen::inverse_dynamics(m, Eigen::VectorXd(q), Eigen::VectorXd(qd), Eigen::VectorXd(qdd));
+    EXPECT_LT(relative(id(q, qd, qdd), tau), tol::kExact);
+    EXPECT_LT(relative(mass(q), mbgen::mass_matrix(m, Eigen::VectorXd(q))), tol::kExact);
+    EXPECT_LT(relative(fd(q, qd, Eigen::Matrix<double, N, 1>(tau)), qdd), tol::kForwardDynamics);
+  }
+}
+
+TEST(MultiDofJoint, GeneratedHeadersMatchNewtonEuler) {
   {
     namespace g = mbgen::models::floating_base;
-    const mbgen::Model m = load("floating_base.urdf");
-    for (int trial = 0; trial < 3; ++trial) {
-      Eigen::Matrix<double, g::kDof, 1> q, qd, qdd;
-      for (int k = 0; k < g::kDof; ++k) {
-        q[k] = 2.0 * u(rng);
-        qd[k] = u(rng);
-        qdd[k] = u(rng);
-      }
-      const Eigen::VectorXd tau = mbgen::inverse_dynamics(m, Eigen::VectorXd(q), Eigen::VectorXd(qd), Eigen::VectorXd(qdd));
-      EXPECT_LT(relative(g::inverse_dynamics(q, qd, qdd), tau), tol::kExact);
-      EXPECT_LT(relative(g::mass_matrix(q), mbgen::mass_matrix(m, Eigen::VectorXd(q))), tol::kExact);
-      EXPECT_LT(relative(g::forward_dynamics(q, qd, Eigen::Matrix<double, g::kDof, 1>(tau)), qdd), tol::kForwardDynamics);
-    }
+    expect_header_matches<g::kDof>(
+        load("floating_base.urdf"), [](const auto& q, const auto& qd, const auto& qdd) { return g::inverse_dynamics(q, qd, qdd); },
+        [](const auto& q) { return g::mass_matrix(q); },
+        [](const auto& q, const auto& qd, const auto& tau) { return g::forward_dynamics(q, qd, tau); });
   }
   {
     namespace g = mbgen::models::free2d_walker;
-    const mbgen::Model m = load("free2d_walker.yaml");
-    for (int trial = 0; trial < 3; ++trial) {
-      Eigen::Matrix<double, g::kDof, 1> q, qd, qdd;
-      for (int k = 0; k < g::kDof; ++k) {
-        q[k] = 2.0 * u(rng);
-        qd[k] = u(rng);
-        qdd[k] = u(rng);
-      }
-      const Eigen::VectorXd tau = mbgen::inverse_dynamics(m, Eigen::VectorXd(q), Eigen::VectorXd(qd), Eigen::VectorXd(qdd));
-      EXPECT_LT(relative(g::inverse_dynamics(q, qd, qdd), tau), tol::kExact);
-    }
+    expect_header_matches<g::kDof>(
+        load("free2d_walker.yaml"), [](const auto& q, const auto& qd, const auto& qdd) { return g::inverse_dynamics(q, qd, qdd); },
+        [](const auto& q) { return g::mass_matrix(q); },
+        [](const auto& q, const auto& qd, const auto& tau) { return g::forward_dynamics(q, qd, tau); });
   }
 }
 
