@@ -368,10 +368,11 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     check_interrupt();
     progress("emitting " + spec.name);
     OpCount called;
-    for (const auto& [name, times] : spec.calls) {
+    for (const std::pair<std::string, long>& call : spec.calls) {
+      const std::string& name = call.first;  // (a structured binding cannot be captured in C++17)
       const auto f = std::find_if(functions.begin(), functions.end(), [&](const EmittedFunction& e) { return e.name == name; });
       if (f == functions.end()) throw std::logic_error("emit: " + spec.name + " calls " + name + ", not emitted before it");
-      for (long k = 0; k < times; ++k) called += f->ops;
+      for (long k = 0; k < call.second; ++k) called += f->ops;
     }
     functions.push_back(emit_function(program, spec, options.mode, tpl, cache, called));
   }
