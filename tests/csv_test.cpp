@@ -1,5 +1,6 @@
 // CSV reading (shape and number checks with located errors) and atomic writing.
 #include "csv.hpp"
+#include "cli_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,14 +11,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-// a fresh folder per test under the build tree
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(MBGEN_BINARY_DIR) / "test_tmp" / ("csv_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using mbgen::test::scratch;
 
 fs::path write_text(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

@@ -3,6 +3,7 @@
 
 #include "paths.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -18,9 +19,14 @@ struct Outcome {
   std::string out, err;
 };
 
-/// A fresh scratch folder under the build tree.
+/// A fresh scratch folder under the build tree, inside one folder per test:
+/// ctest runs the tests of a file as parallel processes, so two tests calling
+/// a helper with the same `name` must not share (and remove) each other's files.
 inline std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(MBGEN_BINARY_DIR) / "test_tmp" / name;
+  std::filesystem::path dir = std::filesystem::path(MBGEN_BINARY_DIR) / "test_tmp";
+  if (const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info())
+    dir /= std::string(t->test_suite_name()) + "." + t->name();
+  dir /= name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
