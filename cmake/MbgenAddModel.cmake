@@ -1,6 +1,7 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
 #                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>]
-#                 [INERTIA strict|lenient] [SNAP_ANGLES <tol>] [SLEEF])
+#                 [INERTIA strict|lenient] [SNAP_ANGLES <tol>]
+#                 [DERIVATIVES auto|unrolled|loop] [SLEEF])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
@@ -12,7 +13,8 @@
 # the constraint terms of that file, models/constraints.md; INERTIA is --inertia:
 # lenient accepts vendor inertia tensors that no rigid body can have, with a
 # warning each, as long as the mass matrix stays positive definite; SNAP_ANGLES is
-# --snap-angles). SLEEF defines
+# --snap-angles; DERIVATIVES is --derivatives: the derivative functions unrolled or
+# as loops, by their cost (auto) or as given). SLEEF defines
 # MBGEN_USE_SLEEF for every target that links <target> and links SLEEF (Debian
 # libsleef-dev): the sin and cos of the joint angles are then computed four at a
 # time in code compiled with AVX2 (-mavx2, or -march=native on an AVX2 machine).
@@ -26,7 +28,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES;DERIVATIVES" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -72,6 +74,12 @@ function(mbgen_add_model target)
   endif()
   if(arg_SNAP_ANGLES)
     list(APPEND options --snap-angles ${arg_SNAP_ANGLES})
+  endif()
+  if(arg_DERIVATIVES)
+    if(NOT arg_DERIVATIVES MATCHES "^(auto|unrolled|loop)$")
+      message(FATAL_ERROR "mbgen_add_model(${target}): DERIVATIVES must be auto, unrolled or loop, not '${arg_DERIVATIVES}'")
+    endif()
+    list(APPEND options --derivatives ${arg_DERIVATIVES})
   endif()
   if(arg_SUBJECT)
     list(APPEND options --subject ${arg_SUBJECT})

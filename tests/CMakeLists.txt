@@ -60,6 +60,10 @@ foreach(n 5 6 7)
 endforeach()
 mbgen_add_model(mbgen_tree7_sym MODEL models/random_tree7.urdf NAME tree7_sym PARAMS symbolic)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym)
+# and with every derivative function as loops (--derivatives loop), as large trees get
+# them by default: generated_derivatives_loop_test
+mbgen_add_model(mbgen_tree7_loop MODEL models/random_tree7.urdf NAME tree7_loop DERIVATIVES loop)
+target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_loop)
 # These instantiate the large emitted derivative functions for many models, in double and
 # with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
 # compiler error in gimple_duplicate_bb on one), seconds at -O0, where they still run in

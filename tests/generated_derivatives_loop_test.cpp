@@ -1,14 +1,16 @@
 // The emitted derivatives of the two loop forms, against central differences and AutoDiff
 // of the same header (derivative_tests.hpp): the 24-dof planar chain
 // (tests/models/planar_chain24.urdf, symbolic parameters), whose forward_dynamics and
-// forward_dynamics_derivatives are loops over M's packed rows, and the random 3D tree of
+// forward_dynamics_derivatives are loops over M's packed rows, the random 3D tree of
 // 28 dof (tests/models/random_tree28.urdf), whose inverse_dynamics_derivatives and
 // regressor are loops over inverse_dynamics_directional and inverse_dynamics_from_parameters
-// (derivative_form).
+// (derivative_form), and the random 7-dof tree (tests/models/random_tree7.urdf) generated
+// with `--derivatives loop`, every derivative function a loop.
 #include "derivative_tests.hpp"
 
 #include "chain24.hpp"
 #include "tree28.hpp"
+#include "tree7_loop.hpp"
 
 namespace {
 
@@ -20,8 +22,9 @@ const auto& chain24_parameters() {
 MBGEN_TEST_HEADER(chain24, mbgen::models::chain24, "tests/models/planar_chain24.urdf", , chain24_parameters());
 
 MBGEN_TEST_HEADER(tree28, mbgen::models::tree28, "tests/models/random_tree28.urdf", );
+MBGEN_TEST_HEADER(tree7_loop, mbgen::models::tree7_loop, "tests/models/random_tree7.urdf", );
 
-using LoopModels = ::testing::Types<chain24, tree28>;
+using LoopModels = ::testing::Types<chain24, tree28, tree7_loop>;
 INSTANTIATE_TYPED_TEST_SUITE_P(LoopForm, GeneratedDerivatives, LoopModels, HeaderName);
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace {
@@ -102,3 +104,26 @@ TEST(ValidateCli, HelpAndUsageErrors) {
 }
 
 }  // namespace
+
+// a mimic joint is not applied yet: the run says so on stderr, naming file, line and joint
+TEST(ValidateCli, MimicJointIsReportedNotSilentlyIndependent) {
+  const std::filesystem::path dir = mbgen::test::scratch("mimic");
+  const std::filesystem::path urdf = dir / "gripper.urdf";
+  std::ofstream(urdf) << "<robot name=\"gripper\">\n"
+                         "  <link name=\"base\"/>\n"
+                         "  <link name=\"left\"><inertial><mass value=\"0.1\"/>"
+                         "<inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+                         "  <link name=\"right\"><inertial><mass value=\"0.1\"/>"
+                         "<inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+                         "  <joint name=\"finger_l\" type=\"prismatic\"><parent link=\"base\"/><child link=\"left\"/>"
+                         "<axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/></joint>\n"
+                         "  <joint name=\"finger_r\" type=\"prismatic\"><parent link=\"base\"/><child link=\"right\"/>"
+                         "<axis xyz=\"0 -1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/>\n"
+                         "    <mimic joint=\"finger_l\" multiplier=\"1\" offset=\"0\"/></joint>\n"
+                         "</robot>\n";
+  const CliRun r = run_mbgen("validate '" + urdf.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("gripper.urdf:9: joint 'finger_r': <mimic joint=\"finger_l\"> is not applied"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("independent coordinate"), std::string::npos) << r.err;
+}

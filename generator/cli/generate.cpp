@@ -59,6 +59,7 @@ struct GenerateCliOptions {
   std::size_t max_temporaries = kDefaultMaxTemporaries;
   std::string inertia = "strict";
   double snap_angles = 0.0;
+  std::string derivatives = "auto";
 };
 
 int run_generate(const GenerateCliOptions& o) {
@@ -93,10 +94,14 @@ int run_generate(const GenerateCliOptions& o) {
     g.constraints_file_name = std::filesystem::path(o.constraints).filename().string();
     g.constraints_text = read_text_file(o.constraints);
   }
-  g.option_summary = fmt::format("{}, params {}{}{}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
+  g.derivatives = o.derivatives == "loop"       ? DerivativeChoice::kLoop
+                  : o.derivatives == "unrolled" ? DerivativeChoice::kUnrolled
+                                                : DerivativeChoice::kAuto;
+  g.option_summary = fmt::format("{}, params {}{}{}{}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
                                  o.gravity.empty() ? "" : fmt::format(", gravity [{}, {}, {}]", o.gravity[0], o.gravity[1], o.gravity[2]),
                                  o.inertia == "lenient" ? ", inertia lenient" : "",
-                                 o.snap_angles > 0.0 ? fmt::format(", snap angles {:g}", o.snap_angles) : "");
+                                 o.snap_angles > 0.0 ? fmt::format(", snap angles {:g}", o.snap_angles) : "",
+                                 o.derivatives == "auto" ? "" : ", derivatives " + o.derivatives);
   g.progress = [](const std::string& line) { std::cerr << "mbgen generate: " << line << "\n"; };
   g.max_temporaries = o.max_temporaries;
   g.interrupted = [] { return g_signal != 0; };
@@ -124,6 +129,11 @@ void add_generate_command(CLI::App& app, int& result) {
   cmd->add_option("--gravity", opts->gravity, "gravity X Y Z in m/s^2, world frame (URDF default 0 0 -9.81)")->expected(3);
   add_inertia_option(*cmd, opts->inertia);
   add_snap_angles_option(*cmd, opts->snap_angles);
+  cmd->add_option("--derivatives", opts->derivatives,
+                  "auto: the derivative functions unrolled or as loops by the work they cost (loops on large trees); "
+                  "unrolled or loop: that form for all of them (loops compile faster)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");
   cmd->add_option("--max-temporaries", opts->max_temporaries,
                   "expression-size limit: most intermediate quantities the derivation may create")

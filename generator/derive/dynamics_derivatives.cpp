@@ -1,8 +1,10 @@
 #include "dynamics_derivatives.hpp"
 
+#include "cse.hpp"
 #include "differentiate.hpp"
 #include "joint_frames.hpp"
 #include "model_io.hpp"
+#include "rnea_derivatives.hpp"
 
 #include <fmt/format.h>
 
@@ -20,15 +22,26 @@ std::vector<ex> as_ex(const std::vector<GiNaC::realsymbol>& symbols) { return {s
 
 }  // namespace
 
-InverseDynamicsPartials inverse_dynamics_partials(const SymModel& sm, const Dynamics& d, Program& program) {
-  return {jacobian(program, d.inverse_dynamics, as_ex(sm.q)), jacobian(program, d.inverse_dynamics, as_ex(sm.qd))};
+InverseDynamicsPartials inverse_dynamics_partials(const SymModel& sm, const Dynamics& d, Program& program,
+                                                  PartialsMethod* method) {
+  InverseDynamicsPartials forward{jacobian(program, d.inverse_dynamics, as_ex(sm.q)),
+                                  jacobian(program, d.inverse_dynamics, as_ex(sm.qd))};
+  InverseDynamicsPartials world = rnea_partials_world(sm, joint_frames(sm, program), program);
+  const auto flops = [&program](const InverseDynamicsPartials& p) {
+    std::vector<ex> both = p.dtau_dq;
+    both.insert(both.end(), p.dtau_dqd.begin(), p.dtau_dqd.end());
+    return count_flops(program, both);
+  };
+  const bool recursion = flops(world) < flops(forward);
+  if (method) *method = recursion ? PartialsMethod::kWorldRecursion : PartialsMethod::kForwardMode;
+  return recursion ? world : forward;
 }
 
 ForwardDynamicsPartials forward_dynamics_partials(const SymModel& sm, const Dynamics& d,
                                                   const InverseDynamicsPartials& partials, const std::vector<ex>& tau,
                                                   Program& program) {
   const auto n = static_cast<std::size_t>(sm.dof());
-  ForwardDynamicsPartials r{LtdlFactor(sm, d.mass_matrix, program), {}, {}, {}};
+  ForwardDynamicsPartials r{LtdlFactor(sm, d.mass_matrix, program), {}, {}, {}, {}};
   std::vector<ex> b(n);
   for (std::size_t k = 0; k < n; ++k) b[k] = tau[k] - d.bias[k];
   r.qdd = r.factor.solve(b, program);
@@ -41,6 +54,7 @@ ForwardDynamicsPartials forward_dynamics_partials(const SymModel& sm, const Dyna
   both = substitute(program, both, at_solution);
   r.dtau_dq.assign(both.begin(), both.begin() + static_cast<std::ptrdiff_t>(n * n));
   r.dtau_dqd.assign(both.begin() + static_cast<std::ptrdiff_t>(n * n), both.end());
+  r.inverse = r.factor.inverse(program);
   return r;
 }
 

@@ -24,7 +24,18 @@ struct InverseDynamicsPartials {
   std::vector<GiNaC::ex> dtau_dqd;
 };
 
-InverseDynamicsPartials inverse_dynamics_partials(const SymModel& model, const Dynamics& dynamics, Program& program);
+/// How inverse_dynamics_partials derived them.
+enum class PartialsMethod {
+  kForwardMode,     ///< forward-mode differentiation of the Newton-Euler program
+  kWorldRecursion,  ///< the analytical recursion in world axes (rnea_derivatives.hpp)
+};
+
+/// \brief The partials by whichever of the two methods emits fewer floating-point
+/// operations for this model (forward mode on planar models such as chinup14, the
+/// recursion on 3D arms); ties go to forward mode. Both are in `program` afterwards.
+/// \param method: receives the method chosen, if not null
+InverseDynamicsPartials inverse_dynamics_partials(const SymModel& model, const Dynamics& dynamics, Program& program,
+                                                  PartialsMethod* method = nullptr);
 
 /// \brief The directional derivative of tau(q, qd, qdd) along (dq, dqd):
 /// \f$\dot\tau = (\partial\tau/\partial q)\,dq + (\partial\tau/\partial\dot q)\,dqd\f$, one forward sweep
@@ -43,12 +54,21 @@ InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& model, c
 /// grows as n instead of n^2.
 enum class DerivativeForm { kUnrolled, kLoop };
 
-/// Largest n times the inverse dynamics' flops for which the derivative functions are
-/// unrolled. The unrolled Jacobians cost a few times n/2 inverse dynamics (chinup14: 9x
-/// at 14 dof, 5 400; the 32-dof planar chain: 30x, 32 800; a 7-dof 3D arm: 8x, 13 800),
-/// the loops 2n directional derivatives of 2.2-2.4 inverse dynamics each: unrolled is
-/// 5-7x faster there. A random 3D tree of 28 dof (215 000) is past it, where the unrolled
-/// Jacobians reach 150 000 operations (44 dof: 240 000; past the temporaries limit at 64).
+/// What `mbgen generate --derivatives` asks for: the form by the work it costs, or
+/// one form for every derivative function. Past kMaxUnrolledDerivativeWork, kUnrolled
+/// gets the partials by the world recursion alone (rnea_derivatives.hpp: the 28-dof 3D
+/// tree's cost 37 700 flops, against 1 000 000 for the loop's 2n directional
+/// derivatives) but g++ needs minutes for straight-line functions that long (a 36-dof
+/// tree's 58 600 flops: 240 s and 1.6 GB at -O2 on a loaded 2-core machine), so kAuto
+/// keeps loops there.
+enum class DerivativeChoice { kAuto, kUnrolled, kLoop };
+
+/// Largest n times the inverse dynamics' flops for which forward-mode differentiation
+/// is tried and the regressor unrolled. Forward mode costs a few times n/2 inverse
+/// dynamics (chinup14: 9x at 14 dof, 3 500; the 32-dof planar chain: 30x, 30 700; a
+/// 7-dof 3D arm: 8x, 16 400), the loops 2n directional derivatives of 2.2-2.4 inverse
+/// dynamics each. A random 3D tree of 28 dof (215 000) is past it, where forward mode
+/// reaches 140 000 operations (44 dof: 240 000; past the temporaries limit at 64).
 inline constexpr long kMaxUnrolledDerivativeWork = 60000;
 
 /// kUnrolled when n * inverse_dynamics_flops <= kMaxUnrolledDerivativeWork, else kLoop.
@@ -58,13 +78,14 @@ DerivativeForm derivative_form(const Model& model, long inverse_dynamics_flops);
 /// differentiating \f$\tau(q, \dot q, \ddot q(q, \dot q, \tau)) = \tau\f$ gives
 /// \f$\partial\ddot q/\partial x = -M^{-1}\,\partial\tau/\partial x\f$ for x = q, qd and
 /// \f$\partial\ddot q/\partial\tau = M^{-1}\f$, so one factorisation of M serves the
-/// forward dynamics and 3n solves (the emitted code does them as row operations on
-/// all 3n columns at once).
+/// forward dynamics, M^-1 and 2n solves (the emitted code does them as row operations on
+/// all 2n columns at once).
 struct ForwardDynamicsPartials {
   LtdlFactor factor;                ///< M = L^T D L
   std::vector<GiNaC::ex> qdd;       ///< n
   std::vector<GiNaC::ex> dtau_dq;   ///< the partials of tau at qdd = FD, row-major n*n
   std::vector<GiNaC::ex> dtau_dqd;
+  std::vector<GiNaC::ex> inverse;   ///< M^-1 from the factor (LtdlFactor::inverse), row-major n*n
 };
 
 /// \param partials: of the inverse dynamics, over the symbols model.qdd (replaced by the solve)

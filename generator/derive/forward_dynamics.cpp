@@ -64,6 +64,33 @@ std::vector<ex> LtdlFactor::solve(const std::vector<ex>& b, Program& program) co
   return x;
 }
 
+std::vector<ex> LtdlFactor::inverse(Program& program) const {
+  // Z = L^-T by columns: L^T z = e_j from j up its ancestors (nearest first), each
+  // entry from the ones below it on the path
+  std::vector<std::map<std::size_t, ex>> z(n_);  // z[j][a] = Z(a, j)
+  for (std::size_t j = 0; j < n_; ++j) {
+    z[j][j] = ex(1);
+    std::vector<std::size_t> below{j};
+    for (const std::size_t a : ancestors_[j]) {
+      ex za = 0;
+      for (const std::size_t i : below) za -= l_.at({i, a}) * z[j].at(i);
+      z[j][a] = program.let(za);
+      below.push_back(a);
+    }
+  }
+  std::vector<ex> inv(n_ * n_, ex(0));
+  for (std::size_t i = 0; i < n_; ++i)
+    for (std::size_t j = i; j < n_; ++j) {
+      ex sum = 0;
+      for (const auto& [a, zai] : z[i]) {
+        const auto it = z[j].find(a);
+        if (it != z[j].end()) sum += zai * inv_d_[a] * it->second;
+      }
+      inv[i * n_ + j] = inv[j * n_ + i] = program.let(sum);
+    }
+  return inv;
+}
+
 ForwardDynamicsSolve ltdl_forward_dynamics(const SymModel& sm, const std::vector<ex>& mass_matrix,
                                            const std::vector<ex>& bias, const std::vector<ex>& tau,
                                            Program& program) {

@@ -38,6 +38,12 @@ class LtdlFactor {
   /// \param b: n, coordinate order
   std::vector<GiNaC::ex> solve(const std::vector<GiNaC::ex>& b, Program& program) const;
 
+  /// \brief M^-1 = L^-1 D^-1 L^-T, row-major n*n, coordinate order. Z = L^-T has the tree's
+  /// sparsity (column j lives on j and its ancestors), so entry (i, j) is
+  /// \f$\sum_a Z_{ai} D_a^{-1} Z_{aj}\f$ over the common ancestors a of i and j (and i, j
+  /// themselves where one is the other's ancestor): no dense solve.
+  std::vector<GiNaC::ex> inverse(Program& program) const;
+
   const std::vector<GiNaC::ex>& pivot() const { return d_; }
   const std::vector<GiNaC::ex>& inverse_pivot() const { return inv_d_; }
   /// \f$L_{ki}\f$ for i an ancestor coordinate of k

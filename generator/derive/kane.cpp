@@ -85,7 +85,7 @@ PartialVelocities partial_velocities(const SymModel& sm, const Kinematics& kin, 
 namespace {
 
 /// The velocity moments of a subtree about the world origin, world axes, beside its
-/// mass, first moment and inertia (SubtreeInertia): sv = sum m v, Y = sum m x v^T and
+/// mass, first moment and inertia (WorldInertia): sv = sum m v, Y = sum m x v^T and
 /// G = sum [omega]x I (x, v, omega each body's CoM, CoM velocity and angular velocity,
 /// I its inertia about the CoM).
 struct VelocityMoments {
@@ -96,7 +96,7 @@ struct VelocityMoments {
 VelocityMoments body_velocity_moments(const SymBody& body, const BodyPose& pose, const BodyMotion& velocity,
                                       Program& program) {
   VelocityMoments b;
-  const Vec3 first_moment = program.let(body.mass * pose.com);  // SubtreeInertia's own, shared
+  const Vec3 first_moment = program.let(body.mass * pose.com);  // body_inertia_world's, shared
   b.sv = program.let(body.mass * velocity.com);
   const Mat3 inertia = world_inertia(pose.rotation, body.inertia, program);
   for (std::size_t r = 0; r < 3; ++r)
@@ -124,7 +124,7 @@ Kane kane_equations(const SymModel& sm, const Kinematics& kin, Program& program)
   const std::size_t nb = model.bodies.size();
   const auto n = static_cast<std::size_t>(sm.dof());
 
-  const SubtreeInertia sub = subtree_inertia_world(sm, kin, program);
+  const WorldInertia sub = subtree_inertia_world(sm, kin, program);
   std::vector<VelocityMoments> vel(nb);
   for (std::size_t k = 1; k < nb; ++k)
     vel[k] = body_velocity_moments(sm.bodies[k], kin.pose[k], kin.velocity[k], program);

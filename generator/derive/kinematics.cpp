@@ -123,29 +123,34 @@ std::vector<ex> point_jacobian(const SymModel& sm, const Kinematics& kin, Progra
   return jac;
 }
 
-SubtreeInertia subtree_inertia_world(const SymModel& sm, const Kinematics& kin, Program& program) {
-  const Model& model = sm.model();
-  const std::size_t nb = model.bodies.size();
-  SubtreeInertia sub{std::vector<ex>(nb, ex(0)), std::vector<Vec3>(nb, sym::zero3()),
-                     std::vector<Mat3>(nb, Mat3{sym::zero3(), sym::zero3(), sym::zero3()})};
-  std::vector<ex>& m = sub.mass;
-  std::vector<Vec3>& h = sub.first_moment;
-  std::vector<Mat3>& inertia = sub.inertia;
-  // each body's own (symmetric: the upper triangle is computed and mirrored)
+WorldInertia body_inertia_world(const SymModel& sm, const Kinematics& kin, Program& program) {
+  const std::size_t nb = sm.model().bodies.size();
+  WorldInertia own{std::vector<ex>(nb, ex(0)), std::vector<Vec3>(nb, sym::zero3()),
+                   std::vector<Mat3>(nb, Mat3{sym::zero3(), sym::zero3(), sym::zero3()})};
+  // symmetric: the upper triangle is computed and mirrored
   for (std::size_t b = 1; b < nb; ++b) {
     const SymBody& body = sm.bodies[b];
     const Mat3& r = kin.pose[b].rotation;
     const Vec3& c = kin.pose[b].com;
-    m[b] = body.mass;
-    h[b] = program.let(body.mass * c);
+    own.mass[b] = body.mass;
+    own.first_moment[b] = program.let(body.mass * c);
     const Mat3 ri = program.let(sym::mul(r, body.inertia));
     const ex hc = program.let(body.mass * program.let(sym::dot(c, c)));
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t k = i; k < 3; ++k) {
         const ex rotated = program.let(sym::dot(ri[i], r[k]));
-        inertia[b][i][k] = inertia[b][k][i] = program.let(rotated + (i == k ? hc : ex(0)) - h[b][i] * c[k]);
+        own.inertia[b][i][k] = own.inertia[b][k][i] = program.let(rotated + (i == k ? hc : ex(0)) - own.first_moment[b][i] * c[k]);
       }
   }
+  return own;
+}
+
+WorldInertia subtree_inertia_world(const SymModel& sm, const Kinematics& kin, Program& program) {
+  const Model& model = sm.model();
+  WorldInertia sub = body_inertia_world(sm, kin, program);
+  std::vector<ex>& m = sub.mass;
+  std::vector<Vec3>& h = sub.first_moment;
+  std::vector<Mat3>& inertia = sub.inertia;
   // summed over each subtree: children come after their parents in joint order
   for (std::size_t jj = model.joints.size(); jj-- > 0;) {
     const auto p = static_cast<std::size_t>(model.joints[jj].parent), c = static_cast<std::size_t>(model.joints[jj].child);

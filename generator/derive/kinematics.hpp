@@ -59,19 +59,23 @@ Kinematics derive_kinematics(const SymModel& model, const std::vector<JointFrame
 /// Joints on the path from the root to `body`, root side first.
 std::vector<int> path_joints(const Model& model, int body);
 
-/// Each body's subtree (the body and everything below it) about the world origin, world
-/// axes; entries of the root (body 0) stay zero.
-struct SubtreeInertia {
+/// Mass, first moment and inertia about the world origin, world axes, per body; entries
+/// of the root (body 0) stay zero.
+struct WorldInertia {
   std::vector<GiNaC::ex> mass;           ///< m, per body
-  std::vector<sym::Vec3> first_moment;   ///< sum of m c (c each body's CoM), per body
-  std::vector<sym::Mat3> inertia;        ///< sum of R I R^T + m (c.c 1 - c c^T), symmetric, per body
+  std::vector<sym::Vec3> first_moment;   ///< m c (c the CoM), or its sum over a subtree
+  std::vector<sym::Mat3> inertia;        ///< R I R^T + m (c.c 1 - c c^T), or its sum; symmetric
 };
 
-/// \brief Mass, first moment and inertia about the world origin of every subtree,
-/// each body's own computed once and summed from the leaves up (children come after
-/// their parents in joint order).
+/// \brief Each body's own mass, first moment and inertia about the world origin.
 /// \param kinematics: from derive_kinematics (poses are enough)
-SubtreeInertia subtree_inertia_world(const SymModel& model, const Kinematics& kinematics, Program& program);
+WorldInertia body_inertia_world(const SymModel& model, const Kinematics& kinematics, Program& program);
+
+/// \brief The same of every subtree (the body and everything below it), each body's own
+/// computed once and summed from the leaves up (children come after their parents in
+/// joint order).
+/// \param kinematics: from derive_kinematics (poses are enough)
+WorldInertia subtree_inertia_world(const SymModel& model, const Kinematics& kinematics, Program& program);
 
 /// \brief World-frame linear Jacobian of a point fixed in a body.
 /// \param kinematics: from derive_kinematics (poses and axes are enough)

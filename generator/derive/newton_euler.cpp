@@ -112,7 +112,7 @@ std::vector<ex> composite_rigid_body_world(const SymModel& sm, const std::vector
   const auto n = static_cast<std::size_t>(sm.dof());
   const Kinematics kin = derive_kinematics(sm, frames, program, KinematicsOrder::kPose);
 
-  const SubtreeInertia sub = subtree_inertia_world(sm, kin, program);
+  const WorldInertia sub = subtree_inertia_world(sm, kin, program);
   const std::vector<ex>& m = sub.mass;
   const std::vector<Vec3>& h = sub.first_moment;
   const std::vector<Mat3>& inertia = sub.inertia;
@@ -228,14 +228,7 @@ std::vector<ex> composite_rigid_body_local(const SymModel& sm, const std::vector
 std::vector<ex> composite_rigid_body(const SymModel& sm, const std::vector<JointFrame>& frames, Program& program) {
   std::vector<ex> world = composite_rigid_body_world(sm, frames, program);
   std::vector<ex> local = composite_rigid_body_local(sm, frames, program);
-  const auto flops = [&program, n = static_cast<std::size_t>(sm.dof())](const std::vector<ex>& m) {
-    std::vector<Output> outputs;
-    for (std::size_t i = 0; i < m.size(); ++i)
-      if (!m[i].is_zero()) outputs.push_back({std::to_string(i / n) + "," + std::to_string(i % n), m[i]});
-    const OpCount ops = count_ops(program, outputs);
-    return ops.adds + ops.muls + ops.divs;
-  };
-  return flops(world) <= flops(local) ? world : local;
+  return count_flops(program, world) <= count_flops(program, local) ? world : local;
 }
 
 Dynamics derive_dynamics(const SymModel& sm, Program& program) {

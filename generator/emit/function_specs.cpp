@@ -1,6 +1,9 @@
 #include "function_specs.hpp"
 
+#include "cse.hpp"
 #include "forward_dynamics.hpp"
+#include "joint_frames.hpp"
+#include "rnea_derivatives.hpp"
 
 #include <fmt/format.h>
 
@@ -146,13 +149,19 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
 
 }  // namespace
 
-std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
+                                           DerivativeChoice choice) {
   const int n = sm.dof();
-  std::vector<Output> id_outputs;
-  for (std::size_t k = 0; k < d.inverse_dynamics.size(); ++k)
-    if (!d.inverse_dynamics[k].is_zero()) id_outputs.push_back({std::to_string(k), d.inverse_dynamics[k]});
-  const OpCount id_ops = count_ops(program, id_outputs);
-  const bool unrolled = derivative_form(sm.model(), id_ops.adds + id_ops.muls + id_ops.divs) == DerivativeForm::kUnrolled;
+  // forward mode only where its work is moderate; past that loops, or the world
+  // recursion alone when unrolled derivatives are asked for
+  const bool small = derivative_form(sm.model(), count_flops(program, d.inverse_dynamics)) == DerivativeForm::kUnrolled;
+  PartialsMethod method = PartialsMethod::kWorldRecursion;
+  InverseDynamicsPartials id;
+  if (choice != DerivativeChoice::kLoop) {
+    if (small) id = inverse_dynamics_partials(sm, d, program, &method);
+    else id = rnea_partials_world(sm, joint_frames(sm, program), program);
+  }
+  const bool unrolled = choice == DerivativeChoice::kAuto ? small : choice == DerivativeChoice::kUnrolled;
   std::vector<FunctionSpec> specs;
 
   // the directional derivative, and the inverse dynamics of the inertial parameters
@@ -174,10 +183,11 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                        kDerivativeConvention,
                    {"q", "qd", "qdd"}, "dtau_dq and dtau_dqd, kDof x kDof each", "r", {}, {}};
   idd.result_struct = "InverseDynamicsDerivatives";
-  InverseDynamicsPartials id;
   if (unrolled) {
-    id = inverse_dynamics_partials(sm, d, program);
-    idd.brief += "\n/// All entries by forward-mode differentiation of the inverse dynamics' program, unrolled.";
+    idd.brief += method == PartialsMethod::kForwardMode
+                     ? "\n/// All entries by forward-mode differentiation of the inverse dynamics' program, unrolled."
+                     : "\n/// All entries by the analytical Newton-Euler derivative recursion in world axes (one or two\n"
+                       "/// 6-vector dot products per entry), unrolled.";
     idd.fields = {{"dtau_dq", matrix_shape(n), id.dtau_dq}, {"dtau_dqd", matrix_shape(n), id.dtau_dqd}};
   } else {
     idd.brief += "\n/// One inverse_dynamics_directional per column (a loop: the unrolled Jacobians of a tree this\n"
@@ -201,8 +211,8 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                          {"ROW_STARTS", int_list(tree.row_start)},
                          {"ROWS", int_list(tree.row)},
                          {"PACKED", std::to_string(tree.row.size())}};
-  fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
   if (!unrolled || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+    fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
     fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
     fdd.template_file = "forward_dynamics_derivatives_loop.in";
     fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
@@ -210,13 +220,14 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
     fdd.template_ops += ltdl_loop_ops(tree);
     fdd.calls = {{"inverse_dynamics_derivatives", 1}};
   } else {
-    fdd.brief += "\n/// The factorisation, the forward dynamics and the partials straight-line, then the 3n\n"
-                 "/// solves as row operations over the tree.";
+    fdd.brief += "\n/// The factorisation, the forward dynamics, M^-1 (by the tree's sparsity) and the partials\n"
+                 "/// straight-line, then the 2n solves as row operations over the tree.";
+    fdd.template_ops = ltdl_solve_loop_ops(tree, 2L * n);
     std::vector<GiNaC::ex> tau;
     for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
     const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, id, tau, program);
     fdd.template_file = "forward_dynamics_derivatives.in";
-    fdd.fields = {{"qdd", vector_shape(n), fd.qdd}};
+    fdd.fields = {{"qdd", vector_shape(n), fd.qdd}, {"dqdd_dtau", matrix_shape(n), fd.inverse}};
     const auto un = static_cast<std::size_t>(n);
     for (std::size_t k = 0; k < un; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.factor.pivot()[k]});
     // in tree order: L's packed rows (off the diagonal), D^-1 and the right-hand sides' rows

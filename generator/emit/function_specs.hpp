@@ -81,7 +81,9 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
 
 /// inverse_dynamics_derivatives, forward_dynamics_derivatives, regressor and
 /// inertial_parameters; the unrolled forward-dynamics derivatives add their solves to `program`.
-std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program);
+/// \param choice: unrolled or loops by the work (kAuto: derivative_form), or one form for all
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
+                                           DerivativeChoice choice = DerivativeChoice::kAuto);
 
 /// World-frame poses, CoM positions, velocities, accelerations and Jacobians of every body.
 std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv);

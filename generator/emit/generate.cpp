@@ -342,7 +342,7 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
   start = Clock::now();
-  for (FunctionSpec& s : derivative_specs(sm, d, program)) specs.push_back(std::move(s));
+  for (FunctionSpec& s : derivative_specs(sm, d, program, options.derivatives)) specs.push_back(std::move(s));
   progress(fmt::format("derivatives and regressor: {} temporaries in all, {:.2f} s", program.temps().size(),
                        seconds(start)));
   // constraint terms on the same world kinematics, with t the time symbol of the emitted functions

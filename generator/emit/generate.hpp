@@ -4,6 +4,7 @@
 // every run).
 #pragma once
 
+#include "dynamics_derivatives.hpp"
 #include "emit_cpp.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
@@ -35,6 +36,7 @@ struct GenerateOptions {
   ConstraintSet constraints;          ///< rows of the constraint_* functions; none: no constraints.hpp
   std::string constraints_file_name;  ///< shown in the banner (no directories) when there are rows
   std::string constraints_text;       ///< the constraints file's bytes, hashed into the banner
+  DerivativeChoice derivatives = DerivativeChoice::kAuto;  ///< form of the derivative functions
 };
 
 struct GeneratedFile {

@@ -163,7 +163,18 @@ Model load_urdf_model_text(const std::string& text, const std::string& path, con
     if (raw.bodies.size() > kMaxBodies || raw.joints.size() > kMaxBodies)
       throw ModelError(path, e->GetLineNum(), "", fmt::format("more than {} links or joints", kMaxBodies));
     if (tag == "link") raw.bodies.push_back(reader.link(e));
-    else if (tag == "joint") raw.joints.push_back(reader.joint(e));
+    else if (tag == "joint") {
+      raw.joints.push_back(reader.joint(e));
+      // not applied yet: say so rather than change the model's dof silently
+      const tinyxml2::XMLElement* mimic = e->FirstChildElement("mimic");
+      if (mimic && options.validation.warning) {
+        const char* of = mimic->Attribute("joint");
+        options.validation.warning(fmt::format(
+            "{}:{}: joint '{}': <mimic joint=\"{}\"> is not applied: mimic joints are not supported yet, so '{}' is "
+            "generated as an independent coordinate", path, mimic->GetLineNum(), raw.joints.back().joint.name,
+            of ? of : "", raw.joints.back().joint.name));
+      }
+    }
   }
   if (options.gravity) raw.gravity = *options.gravity;
   if (options.snap_angles > 0.0) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace mbgen {
@@ -233,6 +234,14 @@ OpCount Cse::ops() {
 
 OpCount count_ops(const Program& program, const std::vector<Output>& outputs, CseCache* cache) {
   return Cse(program, outputs, cache).ops();
+}
+
+long count_flops(const Program& program, const std::vector<GiNaC::ex>& entries) {
+  std::vector<Output> outputs;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (!entries[i].is_zero()) outputs.push_back({std::to_string(i), entries[i]});
+  const OpCount ops = count_ops(program, outputs);
+  return ops.adds + ops.muls + ops.divs;
 }
 
 }  // namespace mbgen

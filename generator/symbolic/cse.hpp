@@ -99,6 +99,10 @@ class Cse {
 /// Operations of the code that computes `outputs` (Cse::ops), without printing it.
 OpCount count_ops(const Program& program, const std::vector<Output>& outputs, CseCache* cache = nullptr);
 
+/// Additions, multiplications and divisions of the code that computes the non-zero
+/// `entries` together: how derivations compare two forms of the same quantity.
+long count_flops(const Program& program, const std::vector<GiNaC::ex>& entries);
+
 /// Sign of a term of a sum as printed: a negative number, or a product whose
 /// numeric factor is negative (printed as a subtraction).
 bool negative_term(const GiNaC::ex& t);
