@@ -6,6 +6,8 @@ mbgen_add_model(mbgen_study_chinup14_sym MODEL ${PROJECT_SOURCE_DIR}/models/chin
   NAME chinup14_sym PARAMS symbolic)
 mbgen_add_model(mbgen_study_winter_leg MODEL ${PROJECT_SOURCE_DIR}/models/winter_leg.yaml
   NAME winter_leg PARAMS symbolic)
+mbgen_add_model(mbgen_study_winter_free_pelvis MODEL ${PROJECT_SOURCE_DIR}/models/winter_free_pelvis.yaml
+  NAME winter_free_pelvis PARAMS symbolic)
 
 file(GLOB study_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/chinup/*.cpp
                                           ${CMAKE_CURRENT_SOURCE_DIR}/gait/*.cpp)
@@ -15,6 +17,7 @@ target_include_directories(mbgen_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/chin
 target_compile_features(mbgen_studies PUBLIC cxx_std_17)
 target_link_libraries(mbgen_studies
   PUBLIC mbgen::cli mbgen::runtime mbgen::collocation mbgen_study_chinup14_sym mbgen_study_winter_leg
+         mbgen_study_winter_free_pelvis
   PRIVATE mbgen_warnings)
 
 add_executable(mbgen main.cpp)

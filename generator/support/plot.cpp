@@ -89,6 +89,9 @@ std::string gnuplot_script(const PlotSpec& spec) {
     ++per_panel[static_cast<std::size_t>(s.panel)];
   }
   if (std::find(per_panel.begin(), per_panel.end(), 0) != per_panel.end()) throw std::invalid_argument("plot: a panel has no series");
+  if (!spec.panel_y_labels.empty() && spec.panel_y_labels.size() != panels) {
+    throw std::invalid_argument("plot: one y label per panel");
+  }
   const CsvTable table = CsvTable::read(spec.csv);
   const auto& header = table.header();
   // gnuplot columns are 1-based positions in the header
@@ -117,6 +120,17 @@ std::string gnuplot_script(const PlotSpec& spec) {
   gp += "set grid\nset key outside right top\n";
   if (spec.log_y) gp += "set logscale y\n";
   gp += "set lmargin at screen 0.09\nset rmargin at screen 0.76\n";
+  // shaded bands, behind the grid and lines of every panel, with their labels at the top
+  for (std::size_t b = 0; b < spec.bands.size(); ++b) {
+    const PlotBand& band = spec.bands[b];
+    if (!(band.from < band.to)) throw std::invalid_argument("plot: a band needs from < to");
+    gp += fmt::format("set object {} rect from first {:#}, graph 0 to first {:#}, graph 1 behind fc rgb '#e6e6e6' "
+                      "fs solid noborder\n", b + 1, band.from, band.to);
+    if (!band.label.empty()) {
+      gp += fmt::format("set label {} {} at first {:#}, graph 0.96 center front noenhanced\n", 1000 + b,
+                        quoted(band.label), 0.5 * (band.from + band.to));
+    }
+  }
   // which CSV column each line draws
   for (const PlotSeries& s : spec.series) {
     gp += fmt::format("# {}: {} against {}\n", s.title, s.y_column, s.x_column);
@@ -128,7 +142,7 @@ std::string gnuplot_script(const PlotSpec& spec) {
                       screen_y(top + kPanel));
     gp += "set title " + quoted(spec.panels.empty() ? std::string() : spec.panels[p]) + " noenhanced\n";
     gp += "set xlabel " + quoted(p + 1 == panels ? spec.x_label : std::string()) + " noenhanced\n";
-    gp += "set ylabel " + quoted(spec.y_label) + " noenhanced\n";
+    gp += "set ylabel " + quoted(spec.panel_y_labels.empty() ? spec.y_label : spec.panel_y_labels[p]) + " noenhanced\n";
     if (p + 1 == panels) {
       // the note under the last panel's x label, one label per line
       for (std::size_t k = 0; k < note.size(); ++k) {

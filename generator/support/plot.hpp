@@ -17,6 +17,13 @@ struct PlotSeries {
   int panel = 0;               ///< index into PlotSpec::panels (0 when there is one panel)
 };
 
+/// \brief A band of x values shaded behind every panel (e.g. a stance phase), with a label at its top.
+struct PlotBand {
+  double from = 0.0;
+  double to = 0.0;
+  std::string label{};
+};
+
 /// \brief A chart: where the data is, where the picture goes, and what it shows.
 struct PlotSpec {
   std::filesystem::path csv;  ///< a CSV with a header naming the columns
@@ -28,6 +35,8 @@ struct PlotSpec {
   std::string note{};               ///< a caption under the chart (may hold '\n'); empty: none
   std::vector<std::string> panels{};  ///< titles of stacked panels sharing the x axis; empty: one panel
   bool log_y = false;                 ///< a logarithmic y axis
+  std::vector<std::string> panel_y_labels{};  ///< one y label per panel; empty: y_label on every panel
+  std::vector<PlotBand> bands{};      ///< shaded x ranges, light grey, behind the lines
 };
 
 enum class PlotOutcome { kWritten, kSkippedNoGnuplot };

@@ -33,11 +33,8 @@ static_assert(kThighBody > 0 && kShankBody > 0 && kFootBody > 0, "winter_leg bod
 // the rotation of a body's frame in the x-y plane, from its generated pose
 Eigen::Matrix2d planar_rotation(const Eigen::Matrix4d& pose) { return pose.topLeftCorner<2, 2>(); }
 
-// phantom translation d (in the parent segment's axes) between `joint` and the
-// rigid-chain point `base` + L e(phi), with its first two derivatives
-struct Phantom {
-  Eigen::Vector2d d, dd, ddd;
-};
+}  // namespace
+
 Phantom phantom(const PointMotion& joint, const PointMotion& base, double phi, double omega, double alpha,
                 double length) {
   const Eigen::Vector2d e(std::cos(phi), std::sin(phi)), n(-std::sin(phi), std::cos(phi));
@@ -54,15 +51,11 @@ Phantom phantom(const PointMotion& joint, const PointMotion& base, double phi, d
   return p;
 }
 
-// the origin of a body whose CoM, `offset` in body axes, moves as `com`; angle phi = theta - pi
-PointMotion body_origin(const PointMotion& com, const AngleMotion& a, const Eigen::Vector2d& offset) {
-  const double phi = a.theta - M_PI;
+PointMotion body_origin(const PointMotion& com, double phi, double omega, double alpha, const Eigen::Vector2d& offset) {
   const Eigen::Vector2d r = Eigen::Rotation2Dd(phi) * offset;  // origin -> CoM, world
   const Eigen::Vector2d jr(-r.y(), r.x());                       // z x r
-  return {com.p - r, com.v - a.omega * jr, com.a - a.alpha * jr + a.omega * a.omega * r};
+  return {com.p - r, com.v - omega * jr, com.a - alpha * jr + omega * omega * r};
 }
-
-}  // namespace
 
 ComOffsets com_offsets(const leg::Parameters<>& p) {
   ComOffsets c;
@@ -86,7 +79,10 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, 
   // the points the model's ankle, knee and hip follow
   std::array<PointMotion, kNumSegments> joint = k.joint;
   if (centres == JointCentres::kComs) {
-    for (std::size_t s = 0; s < joint.size(); ++s) joint[s] = body_origin(k.com[s], k.segment[s], data_com[s]);
+    for (std::size_t s = 0; s < joint.size(); ++s) {
+      const AngleMotion& a = k.segment[s];
+      joint[s] = body_origin(k.com[s], a.theta - M_PI, a.omega, a.alpha, data_com[s]);
+    }
   }
   LegState x;
   const PointMotion& hip = joint[2];

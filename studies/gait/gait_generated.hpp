@@ -35,6 +35,26 @@ enum class JointCentres {
 /// \brief Where Winter's tabulated CoM sits in each body's axes (m), [foot, shank, thigh].
 using ComOffsets = std::array<Eigen::Vector2d, kNumSegments>;
 
+/// \brief A phantom translation d (m, in the parent segment's axes) with its first two
+/// time derivatives.
+struct Phantom {
+  Eigen::Vector2d d, dd, ddd;
+};
+
+/// \brief The phantom translation between a moving point `joint` and the rigid-chain point
+/// \f$b + L e(\phi)\f$ of the parent segment (`base` b, at angle phi, L = `length` along its x):
+/// with \f$w = \mathrm{joint} - b - L e\f$, \f$d = R^T w\f$,
+/// \f$\dot d = R^T(\dot w - \omega\times w)\f$ and
+/// \f$\ddot d = R^T(\ddot w - 2\omega\times\dot w - \alpha\times w + \omega^2 w)\f$.
+/// \param phi, omega, alpha: the parent's world angle (rad), rate and acceleration.
+Phantom phantom(const PointMotion& joint, const PointMotion& base, double phi, double omega, double alpha,
+                double length);
+
+/// \brief The origin of a body at world angle phi whose CoM, `offset` in body axes, moves as
+/// `com`: \f$o = c - r\f$, \f$\dot o = \dot c - \omega\times r\f$,
+/// \f$\ddot o = \ddot c - \alpha\times r + \omega^2 r\f$, \f$r = R(\phi)\,\mathrm{offset}\f$.
+PointMotion body_origin(const PointMotion& com, double phi, double omega, double alpha, const Eigen::Vector2d& offset);
+
 /// \brief The CoM offsets (x, y of `com`) of the foot, shank and thigh in `p`.
 ComOffsets com_offsets(const leg::Parameters<>& p);
 

@@ -73,9 +73,10 @@ WinterStride load_winter(const std::filesystem::path& dir) {
     s.chain[i].external = Load{{grf_x[i], grf_y[i]}, 0.0, {cop_x[i], 0.0}};
   }
 
-  // segment kinematics (Table A.3)
-  for (int k = 0; k < kNumSegments; ++k) {
-    const CsvTable t = CsvTable::read(dir / fmt::format("kinematics_{}.csv", kSegmentNames[k]));
+  // segment kinematics (Table A.3): foot, leg, thigh, then the 1/2 HAT (k = kNumSegments)
+  for (int k = 0; k <= kNumSegments; ++k) {
+    const std::string segment = k < kNumSegments ? kSegmentNames[k] : "half_hat";
+    const CsvTable t = CsvTable::read(dir / fmt::format("kinematics_{}.csv", segment));
     frames_of(t, &s.frame);
     const auto cx = t.numbers("com_x_m"), cy = t.numbers("com_y_m");
     const auto vx = t.numbers("com_vx_m_s"), vy = t.numbers("com_vy_m_s");
@@ -83,8 +84,15 @@ WinterStride load_winter(const std::filesystem::path& dir) {
     const auto alpha = t.numbers("alpha_rad_s2");
     const auto theta = t.numbers("theta_deg"), omega = t.numbers("omega_rad_s");
     for (std::size_t i = 0; i < n; ++i) {
-      s.kinematics[i].segment[k] = {theta[i] * M_PI / 180.0, omega[i], alpha[i]};
-      s.kinematics[i].com[k] = {{cx[i], cy[i]}, {vx[i], vy[i]}, {ax[i], ay[i]}};
+      const AngleMotion angle{theta[i] * M_PI / 180.0, omega[i], alpha[i]};
+      const PointMotion com{{cx[i], cy[i]}, {vx[i], vy[i]}, {ax[i], ay[i]}};
+      if (k == kNumSegments) {
+        s.kinematics[i].hat = angle;
+        s.kinematics[i].hat_com = com;
+        continue;
+      }
+      s.kinematics[i].segment[k] = angle;
+      s.kinematics[i].com[k] = com;
       SegmentMotion& m = s.chain[i].segments[k];
       m.com = {cx[i], cy[i]};
       m.com_acc = {ax[i], ay[i]};
@@ -118,12 +126,13 @@ WinterStride load_winter(const std::filesystem::path& dir) {
   const CsvTable sp = CsvTable::read(dir / "subject_parameters.csv");
   const auto value = sp.numbers("value");
   s.body_mass = parameter(sp, value, "body", "mass");
-  for (int k = 0; k < kNumSegments; ++k) {
-    s.params[k].m = parameter(sp, value, kSegmentNames[k], "mass");
-    s.params[k].I_com = parameter(sp, value, kSegmentNames[k], "I_com");
-    if (!(s.params[k].m > 0.0) || !(s.params[k].I_com > 0.0)) {
-      throw DataError(fmt::format("{}: {} mass and I_com must be positive", sp.path().string(),
-                                  kSegmentNames[k]));
+  for (int k = 0; k <= kNumSegments; ++k) {
+    const std::string segment = k < kNumSegments ? kSegmentNames[k] : "half_hat";
+    SegmentParams& sp_k = k < kNumSegments ? s.params[k] : s.hat_params;
+    sp_k.m = parameter(sp, value, segment, "mass");
+    sp_k.I_com = parameter(sp, value, segment, "I_com");
+    if (!(sp_k.m > 0.0) || !(sp_k.I_com > 0.0)) {
+      throw DataError(fmt::format("{}: {} mass and I_com must be positive", sp.path().string(), segment));
     }
   }
   return s;

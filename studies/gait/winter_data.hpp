@@ -38,11 +38,14 @@ struct AngleMotion {
 
 /// \brief What route 2 reads per frame, each [foot/ankle, leg/knee, thigh/hip]: segment
 /// angles and CoMs with their tabulated derivatives (Table A.3), and the joint-centre
-/// markers with theirs (Table A.2).
+/// markers with theirs (Table A.2); and, for the pelvis residuals, the 1/2 HAT's
+/// angle (hip -> rib cage) and CoM (Table A.3(d)).
 struct FrameKinematics {
   std::array<AngleMotion, kNumSegments> segment;
   std::array<PointMotion, kNumSegments> com;
   std::array<PointMotion, kNumSegments> joint;
+  AngleMotion hat;
+  PointMotion hat_com;
 };
 
 /// \brief The stride as routes 1 and 2 need it, one entry per frame.
@@ -53,10 +56,11 @@ struct WinterStride {
   std::vector<FrameKinematics> kinematics;  ///< angles, CoMs (A.3), joint markers (A.2), route 2
   std::vector<ChainLoads> winter;    ///< Winter's Table A.5 loads on foot@ankle, leg@knee, thigh@hip
   std::array<SegmentParams, kNumSegments> params;  ///< from subject_parameters.csv
+  SegmentParams hat_params;          ///< the 1/2 HAT's, from subject_parameters.csv
   double body_mass = 0.0;
 };
 
-/// \brief Read the stride from `dir` (force_plate, kinematics_{foot,leg,thigh},
+/// \brief Read the stride from `dir` (force_plate, kinematics_{foot,leg,thigh,half_hat},
 /// markers_filtered, reactions_moments and subject_parameters CSVs).
 /// Joint centres: ankle = lateral malleolus, knee = lateral femoral epicondyle,
 /// hip = greater trochanter (filtered markers). The COP lies on the floor, y = 0.
