@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -219,6 +220,51 @@ TEST(GaitCli, GoodRunWritesTablesPlotsAndSummary) {
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   }
+}
+
+// The pelvis residuals: a CSV over frames 1-96 whose route 1 check columns equal the
+// generated ones, a figure, and the summary on stdout (whatever --route says).
+TEST(GaitCli, PelvisResidualsWrittenAndChecked) {
+  const fs::path dir = scratch("pelvis");
+  for (const char* route : {"fbd", "generated"}) {
+    const fs::path out = dir / route;
+    const Outcome r = run(dir, std::string("gait --route ") + route + " --out '" + out.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("Pelvis residuals"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("route 1 check"), std::string::npos) << r.out;
+    const mbgen::CsvTable t = mbgen::CsvTable::read(out / "pelvis_residuals.csv");
+    EXPECT_EQ(t.rows(), 96u);
+    for (const char* c : {"frame", "t", "phase", "moment_point_x", "moment_point_y"}) EXPECT_TRUE(t.has_column(c)) << c;
+    for (const char* q : {"Fx", "Fy", "Mz"}) {
+      const std::vector<double> g = t.numbers(q), c = t.numbers(std::string(q) + "_route1"),
+                                d = t.numbers(std::string(q) + "_diff");
+      double scale = 0.0;
+      for (double v : c) scale = std::max(scale, std::abs(v));
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        EXPECT_NEAR(d[i], g[i] - c[i], mbgen::tol::kExactTol * scale) << q << " row " << i;
+        EXPECT_LE(std::abs(g[i] - c[i]), mbgen::tol::kExactTol * scale) << q << " row " << i;
+      }
+    }
+    const std::vector<double> frame = t.numbers("frame");
+    EXPECT_EQ(frame.front(), 1.0);
+    EXPECT_EQ(frame.back(), 96.0);
+    EXPECT_TRUE(fs::exists(out / "pelvis_residuals.gp"));
+    if (r.err.find("gnuplot not found") == std::string::npos) {
+      EXPECT_GT(fs::file_size(out / "pelvis_residuals.png"), 0u);
+    }
+  }
+}
+
+// Without the 1/2 HAT's kinematics the run stops naming the file, and writes nothing.
+TEST(GaitCli, MissingHalfHatKinematicsExitsTwo) {
+  const fs::path dir = scratch("no_hat");
+  const fs::path data = dir / "data";
+  fs::copy(kData, data);
+  fs::remove(data / "kinematics_half_hat.csv");
+  const Outcome r = run(dir, "gait --data '" + data.string() + "' --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("kinematics_half_hat.csv"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(GaitCli, WithoutGnuplotStillWritesCsv) {
