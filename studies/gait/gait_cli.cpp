@@ -283,12 +283,10 @@ void write_prosthetic(const gait::WinterStride& s, const ProstheticStudy& p, con
 
 constexpr std::array<Quantity, 3> kResidualQuantities = {{{"Fx", "N"}, {"Fy", "N"}, {"Mz", "N m"}}};
 
-double residual_component(const gait::JointLoad& l, int q) { return q == 0 ? l.F.x() : q == 1 ? l.F.y() : l.M; }
-
 std::vector<double> residual_series(const std::vector<gait::JointLoad>& r, int q) {
   std::vector<double> out;
   out.reserve(r.size());
-  for (const gait::JointLoad& l : r) out.push_back(residual_component(l, q));
+  for (const gait::JointLoad& l : r) out.push_back(component(l, q));
   return out;
 }
 
@@ -360,7 +358,7 @@ ResidualCheck check_residuals(const gait::WinterStride& s, const gait::PelvisRes
   ResidualCheck c;
   for (std::size_t i : plate_rows(s))
     for (int q = 0; q < 3; ++q) {
-      const double a = residual_component(r.generated[i], q), b = residual_component(r.route1[i], q);
+      const double a = component(r.generated[i], q), b = component(r.route1[i], q);
       c.max_diff[static_cast<std::size_t>(q)] = std::max(c.max_diff[static_cast<std::size_t>(q)], std::abs(a - b));
       c.scale[static_cast<std::size_t>(q)] = std::max(c.scale[static_cast<std::size_t>(q)], std::abs(b));
     }
