@@ -485,7 +485,9 @@ int run_gait(GaitOptions opt) {
 
 void add_gait_command(CLI::App& app, int& result) {
   auto opt = std::make_shared<GaitOptions>();
-  CLI::App* cmd = app.add_subcommand("gait", "Joint loads over Winter's walking stride, compared with Table A.5");
+  CLI::App* cmd = app.add_subcommand(
+      "gait", "Joint loads over Winter's walking stride, compared with Table A.5, and the pelvis residuals of "
+              "the free-pelvis model winter_free_pelvis (pelvis_residuals.csv/.png)");
   cmd->add_option("--data", opt->data_dir, "folder with Winter's CSVs (default: the shipped data/winter)");
   cmd->add_option("--route", opt->route,
                   "fbd (route 1, free-body diagrams), generated (route 2, the generated winter_leg model: "
