@@ -123,7 +123,7 @@ TEST(ValidateCli, MimicJointIsReportedNotSilentlyIndependent) {
                          "</robot>\n";
   const CliRun r = run_mbgen("validate '" + urdf.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("gripper.urdf:9: joint 'finger_r': <mimic joint=\"finger_l\"> is not applied"), std::string::npos)
+  EXPECT_NE(r.err.find("gripper.urdf:7: joint 'finger_r': <mimic joint=\"finger_l\"> is not applied"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("independent coordinate"), std::string::npos) << r.err;
 }

@@ -129,7 +129,7 @@ TYPED_TEST_P(GeneratedDerivatives, ForwardDynamicsMatchAutoDiff) {
   constexpr int N = H::kDof;
   using Ad = mbgen::test::Ad<N>;
   using AdV = Eigen::Matrix<Ad, N, 1>;
-  double worst = 0.0;
+  double worst = 0.0, worst_accelerations = 0.0;
   for (const auto& s : TestFixture::states()) {
     const V tau = H::id(s.q, s.qd, s.qdd);
     const auto d = H::fd_derivatives(s.q, s.qd, tau);
@@ -137,15 +137,24 @@ TYPED_TEST_P(GeneratedDerivatives, ForwardDynamicsMatchAutoDiff) {
     const AdV by_q = H::fd(mbgen::test::seeded<N>(s.q, 0), qd, t);
     const AdV by_qd = H::fd(q, mbgen::test::seeded<N>(s.qd, 0), t);
     const AdV by_tau = H::fd(q, qd, mbgen::test::seeded<N>(tau, 0));
-    const double eq = mbgen::test::relative_to_scale(d.dqdd_dq, mbgen::test::derivative_block<N>(by_q, 0)),
-                 eqd = mbgen::test::relative_to_scale(d.dqdd_dqd, mbgen::test::derivative_block<N>(by_qd, 0)),
-                 etau = mbgen::test::relative_to_scale(d.dqdd_dtau, mbgen::test::derivative_block<N>(by_tau, 0));
+    // compared as the joint forces they stand for, M times each (see kForwardDerivativeVsAutoDiff)
+    const auto m = H::mass(s.q);
+    const auto in_forces = [&m](const auto& a, const auto& b) {
+      return mbgen::test::relative_to_scale((m * a).eval(), (m * b).eval());
+    };
+    const auto ad_q = mbgen::test::derivative_block<N>(by_q, 0), ad_qd = mbgen::test::derivative_block<N>(by_qd, 0),
+               ad_tau = mbgen::test::derivative_block<N>(by_tau, 0);
+    const double eq = in_forces(d.dqdd_dq, ad_q), eqd = in_forces(d.dqdd_dqd, ad_qd), etau = in_forces(d.dqdd_dtau, ad_tau);
     EXPECT_LE(eq, mbgen::tol::kForwardDerivativeVsAutoDiff) << "dqdd_dq\n" << d.dqdd_dq;
     EXPECT_LE(eqd, mbgen::tol::kForwardDerivativeVsAutoDiff) << "dqdd_dqd\n" << d.dqdd_dqd;
     EXPECT_LE(etau, mbgen::tol::kForwardDerivativeVsAutoDiff) << "dqdd_dtau\n" << d.dqdd_dtau;
     worst = std::max({worst, eq, eqd, etau});
+    worst_accelerations = std::max({worst_accelerations, mbgen::test::relative_to_scale(d.dqdd_dq, ad_q),
+                                    mbgen::test::relative_to_scale(d.dqdd_dqd, ad_qd),
+                                    mbgen::test::relative_to_scale(d.dqdd_dtau, ad_tau)});
   }
   TestFixture::record("fd_derivatives_vs_autodiff", worst);
+  TestFixture::record("fd_derivatives_vs_autodiff_in_accelerations", worst_accelerations);
 }
 
 // dqdd_dtau is M^-1 and qdd is forward_dynamics

@@ -212,9 +212,11 @@ inline constexpr double kDerivativeVsCentralDifferences = 1e-6;
 inline constexpr double kDerivativeVsAutoDiff = 1e-12;
 
 /// The emitted partials of qdd = M^-1 (tau - V - G) against AutoDiff through the emitted
-/// forward_dynamics, relative to the matrix scale: the same factorisation of M in both, so
-/// round-off is amplified alike; seen at most 2.3e-13 (chinup14_sym, chain24); the bar of
-/// issue 16.
+/// forward_dynamics, compared as joint forces: M(q) times each, relative to the scale of
+/// M times AutoDiff's (the bar of issue 16). In accelerations the two differ by their
+/// partials of tau's round-off (~1e-15, kDerivativeVsAutoDiff) times M^-1: with cond(M) ~ 1e5
+/// (chinup14_sym) that reaches 2.2e-12 once the partials are computed along a tree of
+/// their own (the world recursion) rather than AutoDiff's; in forces it stays ~1e-15.
 inline constexpr double kForwardDerivativeVsAutoDiff = 1e-12;
 
 /// forward_dynamics_derivatives of the symbolic-parameter header at its defaults against the
