@@ -17,22 +17,41 @@
 // Derivatives. The constraint Jacobian is exact and sparse: the defects are
 // linear, and the dynamics rows of node k hold dtau/dq, dtau/dqd and
 // dtau/dqdd = M(q_k) from the model, and -I for tau_k. The planner never
-// differences anything. The Hessian of the Lagrangian is Ipopt's limited-memory
-// quasi-Newton (BFGS) approximation (`hessian_approximation limited-memory`),
-// restricted to the variables that enter nonlinearly. Ipopt's scaling is ours:
+// differences anything. The Hessian of the Lagrangian
+//   sigma grad^2 f + sum_k grad^2 (lambda_k^T ID(q_k, qd_k, qdd_k))
+// (lambda_k: the multipliers of node k's dynamics rows; the defects are linear and
+// add nothing) is either exact (CollocationHessian::kExact: the cost's analytic
+// second derivatives and the adapter's inverse_dynamics_hessian) or Ipopt's
+// limited-memory quasi-Newton (BFGS) approximation (kLimitedMemory,
+// `hessian_approximation limited-memory`), restricted to the variables that enter
+// nonlinearly. The exact Hessian's sparsity follows from the structure and holds for
+// every model: node k's block couples only node k's variables, and in x = (q, qd, qdd)
+//   d2(lambda^T tau)/dqdd dqdd = 0 and d2(lambda^T tau)/dqdd dqd = 0,
+// since dtau/dqdd = M(q) depends on q only, while the (q, q), (qd, q), (qd, qd) and
+// (qdd, q) blocks are dense in general (the Coriolis terms are quadratic in qd, M
+// depends on q). The cost adds qdd_i qdd_i (acceleration cost or r > 0), tau_i tau_i
+// (torque cost, W_i > 0) and tau_i tau_i, tau_i qd_i, qd_i qd_i (energy cost);
+// tau enters nothing else. Ipopt's scaling is ours:
 // tau and the dynamics rows by each coordinate's largest |tau| in the initial
-// guess, the cost by its initial value, so that the quasi-Newton approximation
-// starts from O(1) curvature in every block.
+// guess, the cost by its initial value, so that both Hessians see O(1) curvature
+// in every block.
 //
 // The model enters through a dynamics adapter (any class with these const
 // members; n = number of coordinates):
 //   Eigen::VectorXd inverse_dynamics(q, qd, qdd)           tau, n
 //   Eigen::MatrixXd mass_matrix(q)                         M, n x n
 //   void inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd)   n x n each
-// all arguments Eigen::VectorXd of size n. autodiff_inverse_dynamics_derivatives
-// below gives the derivatives of any inverse dynamics written for a generic
-// scalar (the generated headers' inverse_dynamics) by forward-mode automatic
-// differentiation.
+// and, for the exact Hessian, optionally
+//   Eigen::MatrixXd inverse_dynamics_hessian(q, qd, qdd, lambda)  3n x 3n
+// the Hessian of lambda^T tau in x = (q, qd, qdd), of which the planner reads the
+// lower triangle; all arguments Eigen::VectorXd of size n. Without that member the
+// planner uses the limited-memory Hessian (CollocationHessian::kAuto).
+// autodiff_inverse_dynamics_derivatives below gives the first derivatives of any
+// inverse dynamics written for a generic scalar (the generated headers'
+// inverse_dynamics) by forward-mode automatic differentiation, and
+// autodiff_inverse_dynamics_hessian the Hessian of lambda^T tau from scalar-generic
+// first derivatives and mass matrix (the generated headers'
+// inverse_dynamics_derivatives and mass_matrix) in the same way.
 //
 // Like rnea.hpp, this header uses dynamic-size Eigen types (STYLE.md item 5 cannot
 // hold: n and N are only known at run time). It needs Ipopt (Debian
@@ -57,6 +76,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -68,6 +88,23 @@ enum class CollocationCost {
   kTorque,        ///< \f$ \tau^T W \tau \f$, W diagonal (CollocationOptions::torque_weight)
   kEnergy,        ///< \f$ \sum_i \sqrt{(\tau_i \dot q_i)^2 + \varepsilon^2} \f$, a smooth \f$ \sum_i |P_i| \f$
 };
+
+/// The Hessian of the Lagrangian that Ipopt is given (see the top of this file).
+enum class CollocationHessian {
+  kAuto,           ///< kExact when the dynamics adapter has inverse_dynamics_hessian, else kLimitedMemory
+  kExact,          ///< exact second derivatives (the adapter must have inverse_dynamics_hessian)
+  kLimitedMemory,  ///< Ipopt's limited-memory quasi-Newton (BFGS) approximation
+};
+
+/// "exact" or "limited-memory" (kAuto: "auto").
+inline const char* collocation_hessian_name(CollocationHessian h) {
+  switch (h) {
+    case CollocationHessian::kAuto: return "auto";
+    case CollocationHessian::kExact: return "exact";
+    case CollocationHessian::kLimitedMemory: return "limited-memory";
+  }
+  return "unknown";
+}
 
 /// One Ipopt iteration, for CollocationOptions::progress.
 struct CollocationProgress {
@@ -102,6 +139,9 @@ struct CollocationOptions {
   /// against human joint powers (tens to hundreds of W) and keeps the integrand's curvature
   /// \f$ \dot q^2 / \varepsilon \f$ moderate for the quasi-Newton Hessian.
   double power_smoothing = 1.0;
+  /// The Hessian of the Lagrangian. kAuto is kExact for adapters with inverse_dynamics_hessian:
+  /// on the chin-up it needs a tenth of the quasi-Newton iterations and time (bench/RESULTS.md).
+  CollocationHessian hessian = CollocationHessian::kAuto;
   double tolerance = 1e-8;             ///< Ipopt `tol` (scaled KKT error)
   /// Ipopt `constr_viol_tol` and `acceptable_constr_viol_tol`. Ipopt 3.11 appears to test it
   /// on its scaled problem (dynamics rows divided by each coordinate's largest |tau| in the
@@ -133,6 +173,7 @@ struct CollocationResult {
   double constraint_violation = 0.0;  ///< max |g| over dynamics (N m, N) and defects (rad, m, rad/s, m/s)
   int iterations = 0;
   std::string status;               ///< Ipopt's ApplicationReturnStatus name
+  CollocationHessian hessian = CollocationHessian::kExact;  ///< the one used: kExact or kLimitedMemory
 };
 
 /// \brief Ipopt did not solve the problem.
@@ -207,6 +248,78 @@ void autodiff_inverse_dynamics_derivatives(const Id& id, const Eigen::VectorXd& 
     dtau_dqd.row(i) = tau[i].derivatives().template tail<N>().transpose();
   }
 }
+
+/// \brief The Hessian of \f$ \lambda^T \tau(q, \dot q, \ddot q) \f$ in \f$ x = (q, \dot q, \ddot q) \f$
+/// by forward-mode automatic differentiation (Eigen::AutoDiffScalar, 2N fixed-size
+/// directions in q and qd) of the first derivatives: the gradient of \f$ \lambda^T \tau \f$ is
+/// \f$ g = ((\partial\tau/\partial q)^T \lambda, (\partial\tau/\partial\dot q)^T \lambda, M(q)^T \lambda) \f$
+/// and the Hessian is \f$ \partial g / \partial x \f$.
+///
+/// Only q and qd need directions: g does not depend on qdd except through
+/// \f$ (\partial\tau/\partial q)^T \lambda \f$, whose qdd columns are the transpose of the
+/// (qdd, q) block because tau is linear in qdd with coefficient M(q) (the adapter's
+/// contract: d tau / d qdd = mass_matrix(q)). So the (q, q), (q, qd), (qd, q), (qd, qd)
+/// and (qdd, q) blocks are computed, each symmetric pair separately (they agree to
+/// rounding, which a test checks), the (q, qdd) block is the (qdd, q) block transposed
+/// and the (qd, qdd), (qdd, qd) and (qdd, qdd) blocks are zero.
+/// \tparam N: number of coordinates (the header's kDof)
+/// \param derivatives: callable derivatives(q, qd, qdd) on Eigen vectors of N entries of any
+///        scalar, returning an object with N x N members dtau_dq and dtau_dqd of that scalar,
+///        e.g. a lambda calling the header's inverse_dynamics_derivatives
+/// \param mass_matrix: callable mass_matrix(q) on the same vectors, returning M (N x N),
+///        e.g. a lambda calling the header's mass_matrix
+/// \param q, qd, qdd: the state and accelerations, N each
+/// \param lambda: the weights (multipliers) of the N entries of tau
+/// \return \f$ \partial^2 (\lambda^T \tau) / \partial x^2 \f$, 3N x 3N, row and column
+///         blocks q, qd, qdd
+template <int N, class Derivatives, class MassMatrix>
+Eigen::MatrixXd autodiff_inverse_dynamics_hessian(const Derivatives& derivatives, const MassMatrix& mass_matrix,
+                                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                  const Eigen::VectorXd& qdd, const Eigen::VectorXd& lambda) {
+  using Direction = Eigen::Matrix<double, 2 * N, 1>;
+  using Ad = Eigen::AutoDiffScalar<Direction>;
+  using AdVector = Eigen::Matrix<Ad, N, 1>;
+  AdVector aq, aqd, aqdd;
+  for (int i = 0; i < N; ++i) {
+    aq[i] = Ad(q[i], 2 * N, i);
+    aqd[i] = Ad(qd[i], 2 * N, N + i);
+    aqdd[i] = Ad(qdd[i]);  // derivatives zero
+  }
+  const auto d = derivatives(aq, aqd, aqdd);
+  const Eigen::Matrix<Ad, N, N> m = mass_matrix(aq);
+  Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(3 * N, 3 * N);
+  for (int j = 0; j < N; ++j) {
+    // d/d(q, qd) of the j-th entries of the three parts of g
+    Direction by_q = Direction::Zero(), by_qd = Direction::Zero(), by_qdd = Direction::Zero();
+    for (int i = 0; i < N; ++i) {
+      by_q += lambda[i] * d.dtau_dq(i, j).derivatives();
+      by_qd += lambda[i] * d.dtau_dqd(i, j).derivatives();
+      by_qdd += lambda[i] * m(i, j).derivatives();
+    }
+    hessian.row(j).head(2 * N) = by_q.transpose();
+    hessian.row(N + j).head(2 * N) = by_qd.transpose();
+    hessian.row(2 * N + j).head(N) = by_qdd.template head<N>().transpose();  // its qd part is zero: M(q)
+  }
+  hessian.block(0, 2 * N, N, N) = hessian.block(2 * N, 0, N, N).transpose();
+  return hessian;
+}
+
+namespace detail {
+
+template <class Dynamics, class = void>
+struct HasInverseDynamicsHessian : std::false_type {};
+
+template <class Dynamics>
+struct HasInverseDynamicsHessian<
+    Dynamics, std::void_t<decltype(std::declval<const Dynamics&>().inverse_dynamics_hessian(
+                  std::declval<const Eigen::VectorXd&>(), std::declval<const Eigen::VectorXd&>(),
+                  std::declval<const Eigen::VectorXd&>(), std::declval<const Eigen::VectorXd&>()))>> : std::true_type {};
+
+}  // namespace detail
+
+/// True when the dynamics adapter has inverse_dynamics_hessian(q, qd, qdd, lambda).
+template <class Dynamics>
+inline constexpr bool kHasInverseDynamicsHessian = detail::HasInverseDynamicsHessian<Dynamics>::value;
 
 /// \brief The trapezoidal transcription as a nonlinear program in plain Eigen terms:
 /// variables, bounds, cost, constraints and their exact derivatives.
@@ -377,6 +490,38 @@ class CollocationTranscription {
     return j;
   }
 
+  /// True when Ipopt gets the exact Hessian (options().hessian, kAuto resolved).
+  bool exact_hessian() const {
+    return o_.hessian == CollocationHessian::kExact ||
+           (o_.hessian == CollocationHessian::kAuto && kHasInverseDynamicsHessian<Dynamics>);
+  }
+
+  /// Entries of the lower triangle of the Hessian of the Lagrangian that can be non-zero
+  /// (see the top of this file), node_hessian_pattern() per node.
+  int hessian_nonzeros() const { return (o_.intervals + 1) * static_cast<int>(node_hessian_pattern().size()); }
+
+  /// \brief Row and column (row >= column) of each Hessian nonzero (hessian_nonzeros() each).
+  void hessian_structure(int* rows, int* cols) const { hessian(nullptr, 0.0, nullptr, rows, cols, nullptr); }
+
+  /// \brief The lower triangle of the Hessian of the Lagrangian
+  /// \f$ \sigma \nabla^2 f + \sum_r \lambda_r \nabla^2 g_r \f$ at x, in the order of hessian_structure.
+  /// \param sigma: the cost's factor (Ipopt's obj_factor)
+  /// \param lambda: the constraints' multipliers, constraint_count()
+  /// \throws std::invalid_argument when the adapter has no inverse_dynamics_hessian
+  void hessian_values(const double* x, double sigma, const double* lambda, double* values) const {
+    hessian(x, sigma, lambda, nullptr, nullptr, values);
+  }
+
+  /// \brief Both at once, as triplets (lower triangle).
+  Jacobian hessian_triplets(const double* x, double sigma, const double* lambda) const {
+    Jacobian h;
+    h.rows.resize(static_cast<std::size_t>(hessian_nonzeros()));
+    h.cols.resize(h.rows.size());
+    h.values.resize(h.rows.size());
+    hessian(x, sigma, lambda, h.rows.data(), h.cols.data(), h.values.data());
+    return h;
+  }
+
   /// The variables q, qd, qdd (and tau for the torque and energy costs) enter the
   /// Lagrangian nonlinearly; the quasi-Newton Hessian approximates only those.
   std::vector<int> nonlinear_variables() const {
@@ -445,6 +590,85 @@ class CollocationTranscription {
     }
   }
 
+  // (row, column), row >= column, of one node's Hessian entries that can be non-zero, in
+  // local indices b n + i (block b: 0 q, 1 qd, 2 qdd, 3 tau; coordinate i), row-major
+  std::vector<std::pair<int, int>> node_hessian_pattern() const {
+    const bool qdd_cost = o_.cost == CollocationCost::kAcceleration || o_.acceleration_regularization > 0.0;
+    std::vector<std::pair<int, int>> pattern;
+    for (int r = 0; r < 3 * n_; ++r) {
+      const int rb = r / n_;
+      for (int c = 0; c <= r; ++c) {
+        const int cb = c / n_;
+        // the dynamics: (q, q), (qd, q), (qd, qd), (qdd, q); (qdd, qd) and (qdd, qdd) are zero
+        const bool dynamics = rb < 2 || cb == 0;
+        if (dynamics || (qdd_cost && r == c)) pattern.emplace_back(r, c);
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      const int tau = 3 * n_ + i;
+      if (o_.cost == CollocationCost::kEnergy) pattern.emplace_back(tau, n_ + i);  // (tau_i, qd_i)
+      if (o_.cost == CollocationCost::kEnergy || (o_.cost == CollocationCost::kTorque && weight(i) != 0.0))
+        pattern.emplace_back(tau, tau);
+    }
+    return pattern;
+  }
+
+  // one loop for the structure and the values, so that their orders agree
+  void hessian(const double* x, double sigma, const double* lambda, int* rows, int* cols, double* values) const {
+    const std::vector<std::pair<int, int>> pattern = node_hessian_pattern();
+    const int nn = o_.intervals, block = 4 * n_;
+    Eigen::MatrixXd local(block, block);
+    std::size_t e = 0;
+    for (int k = 0; k <= nn; ++k) {
+      if (values) {
+        local.setZero();
+        // the dynamics of node k, weighted by its multipliers
+        const Eigen::VectorXd q = node(x, k, 0), qd = node(x, k, 1), qdd = node(x, k, 2);
+        const Eigen::VectorXd lambda_k = Eigen::Map<const Eigen::VectorXd>(lambda + 3 * n_ * k, n_);
+        if constexpr (kHasInverseDynamicsHessian<Dynamics>) {
+          const Eigen::MatrixXd d = dynamics_.inverse_dynamics_hessian(q, qd, qdd, lambda_k);
+          if (d.rows() != 3 * n_ || d.cols() != 3 * n_)
+            throw std::invalid_argument("mbgen::CollocationTranscription: the dynamics' inverse_dynamics_hessian must be " +
+                                        std::to_string(3 * n_) + " x " + std::to_string(3 * n_));
+          local.topLeftCorner(3 * n_, 3 * n_) = d;
+        } else {
+          throw std::invalid_argument(
+              "mbgen::CollocationTranscription: the exact Hessian needs the dynamics adapter's "
+              "inverse_dynamics_hessian(q, qd, qdd, lambda) (see collocation.hpp)");
+        }
+        // the cost, sigma w_k d2 L_k / dx2
+        const double w = sigma * quadrature_weight(k);
+        for (int i = 0; i < n_; ++i) {
+          const int v = n_ + i, a = 2 * n_ + i, t = 3 * n_ + i;  // qd_i, qdd_i, tau_i
+          switch (o_.cost) {
+            case CollocationCost::kAcceleration: local(a, a) += w; break;
+            case CollocationCost::kTorque: local(t, t) += 2.0 * w * weight(i); break;
+            case CollocationCost::kEnergy: {
+              // L_i = sqrt(p^2 + eps^2), p = tau qd: L'' = eps^2 / s^3, L' = p / s, and
+              // d2L/dtau dqd = L'' p + L' = p (p^2 + 2 eps^2) / s^3
+              const double tau = x[index(k, 3, i)];
+              const double p = tau * qd[i], eps = o_.power_smoothing, s = std::hypot(p, eps), s3 = s * s * s;
+              local(v, v) += w * eps * eps / s3 * tau * tau;
+              local(t, t) += w * eps * eps / s3 * qd[i] * qd[i];
+              local(t, v) += w * p * (p * p + 2.0 * eps * eps) / s3;
+              break;
+            }
+          }
+          if (o_.cost != CollocationCost::kAcceleration) local(a, a) += w * o_.acceleration_regularization;
+        }
+      }
+      const int base = 4 * n_ * k;
+      for (const auto& rc : pattern) {
+        if (rows) {
+          rows[e] = base + rc.first;
+          cols[e] = base + rc.second;
+        }
+        if (values) values[e] = local(rc.first, rc.second);
+        ++e;
+      }
+    }
+  }
+
   void check_options() const {
     const auto fail = [](const std::string& m) { throw std::invalid_argument("mbgen::plan_collocation: " + m); };
     if (!std::isfinite(o_.t1) || !std::isfinite(o_.t2) || !(o_.t2 > o_.t1)) fail("need finite times with t2 > t1");
@@ -473,6 +697,9 @@ class CollocationTranscription {
       fail("power_smoothing must be finite and > 0");
     if (!(o_.acceleration_regularization >= 0.0 && std::isfinite(o_.acceleration_regularization)))
       fail("acceleration_regularization must be finite and >= 0");
+    if (o_.hessian == CollocationHessian::kExact && !kHasInverseDynamicsHessian<Dynamics>)
+      fail("the exact Hessian (CollocationHessian::kExact) needs the dynamics adapter's "
+           "inverse_dynamics_hessian(q, qd, qdd, lambda) (see collocation.hpp); use kAuto or kLimitedMemory");
     if (!(o_.tolerance > 0.0) || !(o_.constraint_tolerance > 0.0) || o_.max_iterations < 0)
       fail("tolerances must be > 0 and max_iterations >= 0");
   }
@@ -497,7 +724,7 @@ class CollocationNlp : public Ipopt::TNLP {
     n = p_.variable_count();
     m = p_.constraint_count();
     nnz_jac = p_.jacobian_nonzeros();
-    nnz_h = 0;  // limited-memory Hessian
+    nnz_h = p_.exact_hessian() ? p_.hessian_nonzeros() : 0;
     style = C_STYLE;
     return true;
   }
@@ -565,7 +792,20 @@ class CollocationNlp : public Ipopt::TNLP {
     return Eigen::Map<const Eigen::VectorXd>(values, nele).allFinite();
   }
 
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index nele, Ipopt::Index* rows, Ipopt::Index* cols,
+              Ipopt::Number* values) override {
+    if (values == nullptr) {
+      p_.hessian_structure(rows, cols);
+      return true;
+    }
+    p_.hessian_values(x, obj_factor, lambda, values);
+    return Eigen::Map<const Eigen::VectorXd>(values, nele).allFinite();
+  }
+
+  // only the limited-memory Hessian uses the list (-1: all variables)
   Ipopt::Index get_number_of_nonlinear_variables() override {
+    if (p_.exact_hessian()) return -1;
     nonlinear_ = p_.nonlinear_variables();
     return static_cast<Ipopt::Index>(nonlinear_.size());
   }
@@ -625,7 +865,8 @@ CollocationGuess sample_guess(const Plan& plan, const CollocationOptions& option
 }
 
 /// \brief Plans a motion by trapezoidal direct collocation (see the top of this file).
-/// \param dynamics: the model's adapter (inverse_dynamics, mass_matrix, inverse_dynamics_derivatives)
+/// \param dynamics: the model's adapter (inverse_dynamics, mass_matrix, inverse_dynamics_derivatives,
+///        optionally inverse_dynamics_hessian)
 /// \param options: problem and solver settings
 /// \param guess: initial guess at the nodes; nullptr: the LQ plan (lq_planner.hpp) between
 ///        the boundary states, with tau = ID along it
@@ -656,7 +897,7 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   Ipopt::OptionsList& opt = *app->Options();
   opt.SetIntegerValue("print_level", options.print_level);
   opt.SetStringValue("sb", "yes");  // no banner
-  opt.SetStringValue("hessian_approximation", "limited-memory");
+  opt.SetStringValue("hessian_approximation", problem.exact_hessian() ? "exact" : "limited-memory");
   opt.SetStringValue("nlp_scaling_method", "user-scaling");  // CollocationNlp::get_scaling_parameters
   opt.SetNumericValue("tol", options.tolerance);
   opt.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
@@ -698,6 +939,7 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   r.constraint_violation = g.cwiseAbs().maxCoeff();
   r.iterations = iterations;
   r.status = name;
+  r.hessian = problem.exact_hessian() ? CollocationHessian::kExact : CollocationHessian::kLimitedMemory;
   return r;
 }
 

@@ -1,4 +1,5 @@
 #include "chinup_collocation.hpp"
+#include "chinup_hessian.hpp"
 
 #include <mbgen/energy.hpp>
 #include <mbgen/parameters.hpp>
@@ -33,6 +34,11 @@ class Chinup14Dynamics {
     dtau_dq = d.dtau_dq;
     dtau_dqd = d.dtau_dqd;
   }
+  // the Hessian of lambda^T tau by automatic differentiation of the emitted derivatives
+  Eigen::MatrixXd inverse_dynamics_hessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                           const Eigen::VectorXd& qdd, const Eigen::VectorXd& lambda) const {
+    return chinup::inverse_dynamics_hessian(p_, q, qd, qdd, lambda);
+  }
 
  private:
   dyn::Parameters<double> p_;
@@ -66,6 +72,7 @@ CollocationOptions collocation_options(const Model& model, const Boundary& b, co
   o.tau_limit = s.tau_limit;
   o.acceleration_regularization = s.regularization;
   o.power_smoothing = s.power_smoothing;
+  o.hessian = s.hessian;
   o.progress = s.progress;
   o.q_lower.resize(n);
   o.q_upper.resize(n);

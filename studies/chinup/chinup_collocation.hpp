@@ -23,6 +23,7 @@ struct CollocationSettings {
   double range_margin = 30.0 * M_PI / 180.0;
   double regularization = 10.0;  ///< CollocationOptions::acceleration_regularization
   double power_smoothing = 1.0;  ///< CollocationOptions::power_smoothing, W
+  CollocationHessian hessian = CollocationHessian::kExact;  ///< CollocationOptions::hessian
   std::function<bool(const CollocationProgress&)> progress{};
 };
 

@@ -184,6 +184,35 @@ inline constexpr double kCollocationKnownOptimum = 1e-6;
 /// meets its own dynamics to kCollocationConstraint.
 inline constexpr double kCollocationRnea = 1e-6;
 
+/// Step of the central differences of the planner's Lagrangian gradient
+/// sigma grad f + J^T lambda (exact) that check its exact Hessian, scaled by 1 + |x_k|:
+/// near cbrt(eps) ~ 6e-6, where truncation h^2/6 |d3(grad L)| and round-off
+/// eps |grad L| / h balance, as for kJacobianFdStep.
+inline constexpr double kHessianFdStep = 1e-5;
+
+/// Those differences against the exact Hessian, relative to 1 + |difference|: the
+/// issue's bound. Truncation ~2e-11 |d3(grad L)| plus round-off ~2e-11 |grad L|, with
+/// O(1) multipliers, states and gradients on the tests' arms, while a missing or
+/// misplaced second-derivative term is O(1) relative.
+inline constexpr double kHessianFd = 1e-6;
+
+/// The two triangles of autodiff_inverse_dynamics_hessian's (q, q), (qd, qd) and
+/// (q, qd) blocks, computed as different entries of the forward-mode sweep, relative to
+/// max |H|: only rounding separates them (a few hundred products per entry on arm3d,
+/// ~1e-14); a wrong or missing chain-rule term is O(1).
+inline constexpr double kHessianSymmetry = 1e-12;
+
+/// Plans (q, tau) of one problem solved with the exact and with the limited-memory
+/// Hessian, relative to 1 + max |value|. Both stop at Ipopt's tol = 1e-8 (scaled KKT
+/// error), and near the optimum the cost changes only quadratically with the plan, so the
+/// plans agree far less closely than their costs (seen on arm2's passive elbow: q 4.7e-8
+/// rad, tau 9e-6 N m); a different local optimum would differ by O(1).
+inline constexpr double kCollocationHessiansAgree = 1e-5;
+
+/// The costs of those plans, relative: first-order changes vanish at the optimum (seen
+/// 1.3e-13 on arm2's passive elbow).
+inline constexpr double kCollocationHessiansCost = 1e-9;
+
 /// The error ratio e_N / e_2N of a second-order method: 4, within 3.5 to 4.5 (order
 /// 2 +- 0.2) when N is large enough for the O(h^3) terms to fade (N >= 20 on the tests'
 /// O(1) problems; seen 3.7 to 3.9).
