@@ -1,4 +1,4 @@
-// Wall time and Ipopt iterations of the chin-up by direct collocation (the problem
+// Wall and CPU time and Ipopt iterations of the chin-up by direct collocation (the problem
 // of `mbgen chinup --method collocation`, subject C, default preset) with three
 // sources of the dynamics' derivatives in the same run: the emitted
 // inverse_dynamics_derivatives, automatic differentiation through the emitted
@@ -6,7 +6,10 @@
 // with the exact Hessian of the Lagrangian (the emitted and autodiff adapters: automatic
 // differentiation of the emitted derivatives; finite differences: central differences
 // of their own differenced gradient) and with Ipopt's limited-memory approximation.
-//   collocation_bench [--hessian exact|limited-memory] [N ...]   (default: both; 50 100)
+//   collocation_bench [--hessian exact|limited-memory] [--derivatives emitted|autodiff|differences]
+//                     [--ipopt NAME=VALUE ...] [N ...]
+// (default: both Hessians, all three derivatives; N = 50 100; --ipopt sets an option of Ipopt, an integer, a
+// number or a string by the look of VALUE, e.g. mu_strategy=adaptive)
 #include "chinup_collocation.hpp"
 #include "chinup_hessian.hpp"
 #include "model_io.hpp"
@@ -21,6 +24,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -138,16 +143,19 @@ void time_solve(const std::string& name, Dynamics dynamics, const mbgen::Colloca
   EvaluationTimes times;
   dynamics.times = &times;
   const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
+  const auto cpu = [&] { return static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC; };
   const std::string label = fmt::format("{} / {}", name, mbgen::collocation_hessian_name(o.hessian));
   try {
     const mbgen::CollocationResult r = mbgen::plan_collocation(dynamics, o, &guess);
     const double s = seconds_since(start);
-    fmt::print("  {:<38} {:8.2f} s wall {:>5} iterations  objective {:.6e}  max |g| {:.1e}  {}"
-               "  (derivatives {:.2f} s, Hessian {:.2f} s)\n",
-               label, s, r.iterations, r.objective, r.constraint_violation, r.status, times.jacobian, times.hessian);
+    fmt::print("  {:<38} {:7.2f} s wall {:7.2f} s CPU {:>5} iterations  objective {:.6e}  max |g| {:.1e}  {}"
+               "  (derivatives {:.2f} s, Hessian {:.2f} s wall)\n",
+               label, s, cpu(), r.iterations, r.objective, r.constraint_violation, r.status, times.jacobian,
+               times.hessian);
   } catch (const mbgen::CollocationError& e) {
-    fmt::print("  {:<38} {:8.2f} s wall {:>5} iterations  {}\n", label, seconds_since(start), e.iterations(),
-               e.status());
+    fmt::print("  {:<38} {:7.2f} s wall {:7.2f} s CPU {:>5} iterations  {}\n", label, seconds_since(start), cpu(),
+               e.iterations(), e.status());
   }
   std::fflush(stdout);
 }
@@ -161,9 +169,38 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   std::vector<mbgen::CollocationHessian> hessians = {mbgen::CollocationHessian::kExact,
                                                      mbgen::CollocationHessian::kLimitedMemory};
+  std::string only;  // empty: all three derivatives
+  std::map<std::string, std::string> ipopt;  // --ipopt options by type, as Ipopt wants them
+  std::map<std::string, double> ipopt_numbers;
+  std::map<std::string, int> ipopt_integers;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--hessian" && i + 1 < argc) {
+    if (a == "--ipopt" && i + 1 < argc) {
+      const std::string item = argv[++i];
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos) {
+        fmt::print(stderr, "collocation_bench: --ipopt {}: expected NAME=VALUE\n", item);
+        return 2;
+      }
+      const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+      char* end = nullptr;
+      const long integer = std::strtol(value.c_str(), &end, 10);
+      if (!value.empty() && *end == '\0') {
+        ipopt_integers[name] = static_cast<int>(integer);
+        continue;
+      }
+      const double number = std::strtod(value.c_str(), &end);
+      if (!value.empty() && *end == '\0')
+        ipopt_numbers[name] = number;
+      else
+        ipopt[name] = value;
+    } else if (a == "--derivatives" && i + 1 < argc) {
+      only = argv[++i];
+      if (only != "emitted" && only != "autodiff" && only != "differences") {
+        fmt::print(stderr, "collocation_bench: --derivatives {}: expected emitted, autodiff or differences\n", only);
+        return 2;
+      }
+    } else if (a == "--hessian" && i + 1 < argc) {
       const std::string h = argv[++i];
       if (h != "exact" && h != "limited-memory") {
         fmt::print(stderr, "collocation_bench: --hessian {}: expected exact or limited-memory\n", h);
@@ -184,13 +221,20 @@ int main(int argc, char** argv) {
       s.intervals = n;
       if (std::string(cost) != "torque") s.passive = {2};  // hand
       mbgen::CollocationOptions o = mbgen::chinup::collocation_options(model, boundary, s);
+      o.ipopt_strings = ipopt;
+      o.ipopt_numbers = ipopt_numbers;
+      o.ipopt_integers = ipopt_integers;
       const mbgen::CollocationGuess guess = mbgen::sample_guess(mbgen::chinup::plan(boundary), o);
-      fmt::print("chinup14, cost {}, N = {}, from the LQ plan:\n", cost, n);
+      std::string set;
+      for (const auto& option : ipopt) set += fmt::format(" {}={}", option.first, option.second);
+      for (const auto& option : ipopt_numbers) set += fmt::format(" {}={}", option.first, option.second);
+      for (const auto& option : ipopt_integers) set += fmt::format(" {}={}", option.first, option.second);
+      fmt::print("chinup14, cost {}, N = {}, from the LQ plan{}{}:\n", cost, n, set.empty() ? "" : "; Ipopt", set);
       for (const mbgen::CollocationHessian h : hessians) {
         o.hessian = h;
-        time_solve("emitted", emitted, o, guess);
-        time_solve("autodiff", autodiff, o, guess);
-        time_solve("finite differences", differences, o, guess);
+        if (only.empty() || only == "emitted") time_solve("emitted", emitted, o, guess);
+        if (only.empty() || only == "autodiff") time_solve("autodiff", autodiff, o, guess);
+        if (only.empty() || only == "differences") time_solve("finite differences", differences, o, guess);
       }
     }
   }

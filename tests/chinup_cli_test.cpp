@@ -163,6 +163,8 @@ TEST(ChinupCli, BadCollocationOptionsAreUsageErrors) {
       {"--method collocation --via 1:elbow=10", "--via needs --method lq"},
       {"--cost torque", "--cost needs --method collocation"},
       {"--passive hand", "--passive needs --method collocation"},
+      {"--method collocation --hessian bfgs", "--hessian"},
+      {"--hessian limited-memory", "--hessian needs --method collocation"},
   };
   for (const Case& c : cases) {
     const fs::path dir = scratch("chinup_cli_bad_collocation");
@@ -187,6 +189,7 @@ TEST(ChinupCli, SmallCollocationRunWithAPassiveGrip) {
   EXPECT_NE(r.out.find("LQ plan against collocation"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("int_tau2"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("ipopt iteration    0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exact Hessian"), std::string::npos) << r.err;  // the default
   for (const char* f : {"chinup_C.csv", "chinup_C_moments.png", "chinup_C_compare.csv", "chinup_C_compare_moments.png",
                         "chinup_C_compare_powers.png", "chinup_summary.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
