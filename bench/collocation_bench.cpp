@@ -7,8 +7,9 @@
 // differentiation of the emitted derivatives; finite differences: central differences
 // of their own differenced gradient) and with Ipopt's limited-memory approximation.
 //   collocation_bench [--hessian exact|limited-memory] [--derivatives emitted|autodiff|differences]
-//                     [--ipopt NAME=VALUE ...] [N ...]
-// (default: both Hessians, all three derivatives; N = 50 100; --ipopt sets an option of Ipopt, an integer, a
+//                     [--problem grip|torque|energy ...] [--ipopt NAME=VALUE ...] [N ...]
+// (default: both Hessians, all three derivatives, problems grip (torque cost, hand passive)
+// and torque; N = 50 100; --ipopt sets an option of Ipopt, an integer, a
 // number or a string by the look of VALUE, e.g. mu_strategy=adaptive)
 #include "chinup_collocation.hpp"
 #include "chinup_hessian.hpp"
@@ -170,6 +171,7 @@ int main(int argc, char** argv) {
   std::vector<mbgen::CollocationHessian> hessians = {mbgen::CollocationHessian::kExact,
                                                      mbgen::CollocationHessian::kLimitedMemory};
   std::string only;  // empty: all three derivatives
+  std::vector<std::string> problems;
   std::map<std::string, std::string> ipopt;  // --ipopt options by type, as Ipopt wants them
   std::map<std::string, double> ipopt_numbers;
   std::map<std::string, int> ipopt_integers;
@@ -194,6 +196,13 @@ int main(int argc, char** argv) {
         ipopt_numbers[name] = number;
       else
         ipopt[name] = value;
+    } else if (a == "--problem" && i + 1 < argc) {
+      const std::string p = argv[++i];
+      if (p != "grip" && p != "torque" && p != "energy") {
+        fmt::print(stderr, "collocation_bench: --problem {}: expected grip, torque or energy\n", p);
+        return 2;
+      }
+      problems.push_back(p);
     } else if (a == "--derivatives" && i + 1 < argc) {
       only = argv[++i];
       if (only != "emitted" && only != "autodiff" && only != "differences") {
@@ -215,11 +224,14 @@ int main(int argc, char** argv) {
   const Emitted emitted{mbgen::parameters_from_model<dyn::Parameters>(model)};
   const AutoDiff autodiff{emitted};
   const FiniteDifference differences{emitted};
-  for (const char* cost : {"torque, hand passive", "torque"}) {
+  if (problems.empty()) problems = {"grip", "torque"};
+  for (const std::string& problem : problems) {
+    const std::string cost = problem == "grip" ? "torque, hand passive" : problem;
     for (const int n : sizes) {
       mbgen::chinup::CollocationSettings s;
       s.intervals = n;
-      if (std::string(cost) != "torque") s.passive = {2};  // hand
+      if (problem == "grip") s.passive = {2};  // hand
+      if (problem == "energy") s.cost = mbgen::CollocationCost::kEnergy;
       mbgen::CollocationOptions o = mbgen::chinup::collocation_options(model, boundary, s);
       o.ipopt_strings = ipopt;
       o.ipopt_numbers = ipopt_numbers;

@@ -206,7 +206,7 @@ TEST(ChinupCli, HelpDescribesCollocation) {
   const auto r = run_mbgen(dir, "chinup --help");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* s : {"--method", "--cost", "--nodes", "--passive", "--torque-limit", "--regularization",
-                        "--range-margin", "--power-smoothing", "limited-memory", "compare_moments"})
+                        "--range-margin", "--power-smoothing", "--hessian", "limited-memory", "compare_moments"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 

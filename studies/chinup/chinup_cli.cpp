@@ -49,7 +49,7 @@ struct ChinupOptions {
   double regularization = 10.0;
   double range_margin_deg = 30.0;
   double power_smoothing = 1.0;
-  std::string hessian = "exact";
+  std::string hessian;  ///< empty: exact, limited-memory for the energy cost
   std::vector<CLI::Option*> collocation_only;  ///< options that need --method collocation
 };
 
@@ -100,7 +100,10 @@ chinup::CollocationSettings collocation_settings(const ChinupOptions& o, const M
   s.regularization = o.regularization;
   s.range_margin = o.range_margin_deg * M_PI / 180.0;
   s.power_smoothing = o.power_smoothing;
-  s.hessian = o.hessian == "limited-memory" ? CollocationHessian::kLimitedMemory : CollocationHessian::kExact;
+  // the energy cost's curvature eps^2 / s^3 spikes where a joint's power crosses 0:
+  // with the exact Hessian Ipopt did not converge on it in 3000 iterations (bench/RESULTS.md)
+  const std::string hessian = !o.hessian.empty() ? o.hessian : o.cost == "energy" ? "limited-memory" : "exact";
+  s.hessian = hessian == "limited-memory" ? CollocationHessian::kLimitedMemory : CollocationHessian::kExact;
   return s;
 }
 
@@ -117,7 +120,7 @@ int run_collocation(const ChinupOptions& o, const Model& model, const chinup::Bo
     return true;
   };
   std::cerr << fmt::format("mbgen chinup: collocation, cost {}, {} intervals, {} Hessian, from the LQ plan\n", o.cost,
-                           o.nodes, o.hessian);
+                           o.nodes, collocation_hessian_name(settings.hessian));
   chinup::CollocationRun run;
   try {
     run = chinup::run_collocation(model, boundary, settings);
@@ -359,10 +362,10 @@ void add_chinup_command(CLI::App& app, int& result) {
   o->collocation_only.push_back(
       cmd->add_option("--hessian", o->hessian,
                       "Hessian of the Lagrangian for Ipopt: exact (second derivatives of the cost and, by automatic "
-                      "differentiation of the emitted derivatives, of the dynamics) or limited-memory (Ipopt's "
-                      "quasi-Newton approximation; many more iterations)")
-          ->check(CLI::IsMember({"exact", "limited-memory"}))
-          ->capture_default_str());
+                      "differentiation of the emitted derivatives, of the dynamics; the default) or limited-memory "
+                      "(Ipopt's quasi-Newton approximation: about ten times the iterations on the torque cost; the "
+                      "default for the energy cost, on which Ipopt does not converge with the exact one)")
+          ->check(CLI::IsMember({"exact", "limited-memory"})));
   cmd->footer(
       "Presets of the shipped models/chinup14.yaml (both reach the same final posture, the paper's\n"
       "reconstructed one; they differ in the turn the shoulder and neck make):\n"
@@ -383,8 +386,8 @@ void add_chinup_command(CLI::App& app, int& result) {
       "\n"
       "--method collocation plans the chin-up by trapezoidal direct collocation on N intervals\n"
       "(second order) with Ipopt: q, qd, qdd, tau at the nodes, tau = inverse dynamics at every\n"
-      "node, exact derivatives and Hessian (--hessian limited-memory: Ipopt's quasi-Newton\n"
-      "approximation); initial guess: the LQ plan.\n"
+      "node, exact derivatives and Hessian (--hessian limited-memory, the default for --cost\n"
+      "energy: Ipopt's quasi-Newton approximation); initial guess: the LQ plan.\n"
       "It writes the LQ run's files for the collocation plan (rows: the nodes), and the LQ plan\n"
       "against it: a table on stdout, chinup_S_compare.csv, chinup_S_compare_moments.png and\n"
       "chinup_S_compare_powers.png. Progress (every 10th Ipopt iteration) goes to stderr. Example:\n"
