@@ -140,13 +140,18 @@ struct CollocationOptions {
   /// \f$ \dot q^2 / \varepsilon \f$ moderate for the quasi-Newton Hessian.
   double power_smoothing = 1.0;
   /// The Hessian of the Lagrangian. kAuto is kExact for adapters with inverse_dynamics_hessian:
-  /// on the chin-up it needs a tenth of the quasi-Newton iterations and time (bench/RESULTS.md).
+  /// on the chin-up's torque cost it needs 47 iterations where the quasi-Newton Hessian needs
+  /// 510 (N = 50), a seventeenth of the CPU time. On the energy cost Ipopt did not converge with
+  /// it (its curvature spikes where a power changes sign); kLimitedMemory did (bench/RESULTS.md).
   CollocationHessian hessian = CollocationHessian::kAuto;
   double tolerance = 1e-8;             ///< Ipopt `tol` (scaled KKT error)
   /// Ipopt `constr_viol_tol` and `acceptable_constr_viol_tol`. Ipopt 3.11 appears to test it
   /// on its scaled problem (dynamics rows divided by each coordinate's largest |tau| in the
   /// guess, see CollocationNlp::get_scaling_parameters): CollocationResult::constraint_violation,
   /// unscaled, can exceed it by that factor (seen 5.8e-7 N m on the chin-up, bar forces ~700 N).
+  /// Part of such an excess is Ipopt's final projection onto the original bounds
+  /// (`honor_original_bounds`, after the solve with bounds relaxed by `bound_relax_factor`):
+  /// with `honor_original_bounds no` chin-up runs that ended at ~1e-6 met 1e-12.
   double constraint_tolerance = 1e-9;
   int max_iterations = 3000;           ///< Ipopt `max_iter`
   int print_level = 0;                 ///< Ipopt `print_level` (0: Ipopt prints nothing, its banner included)
