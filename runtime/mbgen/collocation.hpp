@@ -31,7 +31,9 @@
 // (qdd, q) blocks are dense in general (the Coriolis terms are quadratic in qd, M
 // depends on q). The cost adds qdd_i qdd_i (acceleration cost or r > 0), tau_i tau_i
 // (torque cost, W_i > 0) and tau_i tau_i, tau_i qd_i, qd_i qd_i (energy cost);
-// tau enters nothing else. Ipopt's scaling is ours:
+// tau enters nothing else. Zeros of one model inside those blocks are not exploited
+// (chinup14's tau does not depend on its bar slides' q, whose rows are zero): the
+// planner sees the adapter's values, not its expressions. Ipopt's scaling is ours:
 // tau and the dynamics rows by each coordinate's largest |tau| in the initial
 // guess, the cost by its initial value, so that both Hessians see O(1) curvature
 // in every block.
