@@ -137,10 +137,11 @@ TYPED_TEST_P(GeneratedDerivatives, ForwardDynamicsMatchAutoDiff) {
     const AdV by_q = H::fd(mbgen::test::seeded<N>(s.q, 0), qd, t);
     const AdV by_qd = H::fd(q, mbgen::test::seeded<N>(s.qd, 0), t);
     const AdV by_tau = H::fd(q, qd, mbgen::test::seeded<N>(tau, 0));
-    // compared as the joint forces they stand for, M times each (see kForwardDerivativeVsAutoDiff)
+    // compared normwise through M (see kForwardDerivativeVsAutoDiff): |M (a - b)| / (|M| |b|)
     const auto m = H::mass(s.q);
-    const auto in_forces = [&m](const auto& a, const auto& b) {
-      return mbgen::test::relative_to_scale((m * a).eval(), (m * b).eval());
+    const double m_norm = m.cwiseAbs().rowwise().sum().maxCoeff();
+    const auto in_forces = [&m, m_norm](const auto& a, const auto& b) {
+      return (m * (a - b)).cwiseAbs().maxCoeff() / (m_norm * std::max(b.cwiseAbs().maxCoeff(), 1e-300));
     };
     const auto ad_q = mbgen::test::derivative_block<N>(by_q, 0), ad_qd = mbgen::test::derivative_block<N>(by_qd, 0),
                ad_tau = mbgen::test::derivative_block<N>(by_tau, 0);

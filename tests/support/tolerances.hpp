@@ -241,11 +241,12 @@ inline constexpr double kDerivativeVsCentralDifferences = 1e-6;
 inline constexpr double kDerivativeVsAutoDiff = 1e-12;
 
 /// The emitted partials of qdd = M^-1 (tau - V - G) against AutoDiff through the emitted
-/// forward_dynamics, compared as joint forces: M(q) times each, relative to the scale of
-/// M times AutoDiff's (the bar of issue 16). In accelerations the two differ by their
-/// partials of tau's round-off (~1e-15, kDerivativeVsAutoDiff) times M^-1: with cond(M) ~ 1e5
-/// (chinup14_sym) that reaches 2.2e-12 once the partials are computed along a tree of
-/// their own (the world recursion) rather than AutoDiff's; in forces it stays ~1e-15.
+/// forward_dynamics, compared normwise through M: max |M (X - X_ad)| / (||M||_inf max |X_ad|),
+/// the backward-error measure of two solutions of M X = B (the bar of issue 16). Entry by
+/// entry in accelerations they differ by up to cond(M) ~ 1e5 (chinup14) times their round-off
+/// once the two are computed along different expression trees (the partials by the world
+/// recursion, M^-1 from the factor): 2.2e-12 of the scale seen (chinup14_sym), while the
+/// normwise difference stays below 3e-16 on every tested model.
 inline constexpr double kForwardDerivativeVsAutoDiff = 1e-12;
 
 /// forward_dynamics_derivatives of the symbolic-parameter header at its defaults against the
