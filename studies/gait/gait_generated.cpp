@@ -115,16 +115,8 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, 
 }
 
 LegVector foot_load_generalized_force(const LegVector& q, const leg::Parameters<>& p, const Load& load) {
-  const auto poses = leg::body_poses(q, p);
-  const auto jw = leg::angular_jacobians(q, p);
-  // the load point as a point fixed in the foot at this instant
-  const Eigen::Matrix4d& t = poses[kFootBody];
-  const Eigen::Vector3d world(load.point.x(), load.point.y(), 0.0);
-  const Eigen::Vector3d local = t.topLeftCorner<3, 3>().transpose() * (world - t.topRightCorner<3, 1>());
-  const Eigen::Matrix<double, 3, leg::kDof> jp =
-      point_jacobian(poses, leg::com_positions(q, p), leg::com_jacobians(q, p), jw, kFootBody, local);
-  return jp.transpose() * Eigen::Vector3d(load.F.x(), load.F.y(), 0.0) +
-         jw[kFootBody].transpose() * Eigen::Vector3d(0.0, 0.0, load.M);
+  return load_generalized_force(leg::body_poses(q, p), leg::com_positions(q, p), leg::com_jacobians(q, p),
+                                leg::angular_jacobians(q, p), kFootBody, load);
 }
 
 ChainLoads joint_loads_from_tau(const LegVector& q, const LegVector& tau, const leg::Parameters<>& p) {

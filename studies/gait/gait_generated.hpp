@@ -8,7 +8,10 @@
 #include "winter_data.hpp"
 #include "winter_leg.hpp"
 
+#include <mbgen/jacobian.hpp>
+
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -82,6 +85,25 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, 
 
 /// \brief winter_leg_state with Winter's CoMs at the model's own (data_com = com_offsets(p)).
 LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, JointCentres centres);
+
+/// \brief Generalized force of a planar load on one body of a generated model, from its
+/// per-body arrays (m::body_poses, com_positions, com_jacobians, angular_jacobians at q):
+/// \f$Q = J_p^T F + J_\omega^T M\f$, J_p the Jacobian of the load point fixed in the body.
+/// \param load: force (N) at a world point and a free moment (N m) about z.
+template <int N, std::size_t B>
+Eigen::Matrix<double, N, 1> load_generalized_force(const std::array<Eigen::Matrix4d, B>& poses,
+                                                   const std::array<Eigen::Vector3d, B>& coms,
+                                                   const std::array<Eigen::Matrix<double, 3, N>, B>& com_jacobians,
+                                                   const std::array<Eigen::Matrix<double, 3, N>, B>& angular_jacobians,
+                                                   int body, const Load& load) {
+  // the load point as a point fixed in the body at this instant
+  const Eigen::Matrix4d& t = poses.at(static_cast<std::size_t>(body));
+  const Eigen::Vector3d world(load.point.x(), load.point.y(), 0.0);
+  const Eigen::Vector3d local = t.topLeftCorner<3, 3>().transpose() * (world - t.topRightCorner<3, 1>());
+  const Eigen::Matrix<double, 3, N> jp = point_jacobian(poses, coms, com_jacobians, angular_jacobians, body, local);
+  return jp.transpose() * Eigen::Vector3d(load.F.x(), load.F.y(), 0.0) +
+         angular_jacobians[static_cast<std::size_t>(body)].transpose() * Eigen::Vector3d(0.0, 0.0, load.M);
+}
 
 /// \brief Generalized force of a load on the foot: \f$Q = J_p^T F + J_\omega^T M\f$.
 /// \param load: force (N) at a world point and a free moment (N m).

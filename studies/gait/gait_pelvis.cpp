@@ -98,16 +98,8 @@ PelvisState free_pelvis_state(const FrameKinematics& k, const pelvis::Parameters
 }
 
 PelvisVector pelvis_foot_load_generalized_force(const PelvisVector& q, const pelvis::Parameters<>& p, const Load& load) {
-  const auto poses = pelvis::body_poses(q, p);
-  const auto jw = pelvis::angular_jacobians(q, p);
-  // the load point as a point fixed in the foot at this instant
-  const Eigen::Matrix4d& t = poses[kFootBody];
-  const Eigen::Vector3d world(load.point.x(), load.point.y(), 0.0);
-  const Eigen::Vector3d local = t.topLeftCorner<3, 3>().transpose() * (world - t.topRightCorner<3, 1>());
-  const Eigen::Matrix<double, 3, pelvis::kDof> jp =
-      point_jacobian(poses, pelvis::com_positions(q, p), pelvis::com_jacobians(q, p), jw, kFootBody, local);
-  return jp.transpose() * Eigen::Vector3d(load.F.x(), load.F.y(), 0.0) +
-         jw[kFootBody].transpose() * Eigen::Vector3d(0.0, 0.0, load.M);
+  return load_generalized_force(pelvis::body_poses(q, p), pelvis::com_positions(q, p), pelvis::com_jacobians(q, p),
+                                pelvis::angular_jacobians(q, p), kFootBody, load);
 }
 
 PelvisVector free_pelvis_tau(const PelvisState& x, const Load& external, const pelvis::Parameters<>& p) {
