@@ -155,13 +155,11 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
   // forward mode only where its work is moderate; past that loops, or the world
   // recursion alone when unrolled derivatives are asked for
   const bool small = derivative_form(sm.model(), count_flops(program, d.inverse_dynamics)) == DerivativeForm::kUnrolled;
+  const bool unrolled = choice == DerivativeChoice::kAuto ? small : choice == DerivativeChoice::kUnrolled;
   PartialsMethod method = PartialsMethod::kWorldRecursion;
   InverseDynamicsPartials id;
-  if (choice != DerivativeChoice::kLoop) {
-    if (small) id = inverse_dynamics_partials(sm, d, program, &method);
-    else id = rnea_partials_world(sm, joint_frames(sm, program), program);
-  }
-  const bool unrolled = choice == DerivativeChoice::kAuto ? small : choice == DerivativeChoice::kUnrolled;
+  if (unrolled && small) id = inverse_dynamics_partials(sm, d, program, &method);
+  else if (unrolled) id = rnea_partials_world(sm, joint_frames(sm, program), program);
   std::vector<FunctionSpec> specs;
 
   // the directional derivative, and the inverse dynamics of the inertial parameters
