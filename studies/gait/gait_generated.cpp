@@ -93,12 +93,8 @@ LegState winter_leg_state(const FrameKinematics& k, const leg::Parameters<>& p, 
   x.q[kThigh] = thigh.theta - M_PI;
   x.qd[kThigh] = thigh.omega;
   x.qdd[kThigh] = thigh.alpha;
-  x.q[kKnee] = shank.theta - thigh.theta;
-  x.qd[kKnee] = shank.omega - thigh.omega;
-  x.qdd[kKnee] = shank.alpha - thigh.alpha;
-  x.q[kAnkle] = foot.theta - shank.theta;
-  x.qd[kAnkle] = foot.omega - shank.omega;
-  x.qdd[kAnkle] = foot.alpha - shank.alpha;
+  set_relative_angle(x, kKnee, shank, thigh);
+  set_relative_angle(x, kAnkle, foot, shank);
   if (centres == JointCentres::kFixedLengths) return x;
 
   // phantoms: knee relative to hip + L_thigh e, ankle relative to knee + L_shank e

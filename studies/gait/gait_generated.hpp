@@ -53,6 +53,15 @@ struct Phantom {
 Phantom phantom(const PointMotion& joint, const PointMotion& base, double phi, double omega, double alpha,
                 double length);
 
+/// \brief Sets coordinate k of a state (q, qd, qdd) to the angle of segment `distal`
+/// relative to segment `proximal`, with its rate and acceleration.
+template <class State>
+void set_relative_angle(State& x, int k, const AngleMotion& distal, const AngleMotion& proximal) {
+  x.q[k] = distal.theta - proximal.theta;
+  x.qd[k] = distal.omega - proximal.omega;
+  x.qdd[k] = distal.alpha - proximal.alpha;
+}
+
 /// \brief The origin of a body at world angle phi whose CoM, `offset` in body axes, moves as
 /// `com`: \f$o = c - r\f$, \f$\dot o = \dot c - \omega\times r\f$,
 /// \f$\ddot o = \ddot c - \alpha\times r + \omega^2 r\f$, \f$r = R(\phi)\,\mathrm{offset}\f$.

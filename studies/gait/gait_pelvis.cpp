@@ -71,15 +71,9 @@ PelvisState free_pelvis_state(const FrameKinematics& k, const pelvis::Parameters
   x.qdd[kRz] = hat.alpha;
   // relative angles: hip = theta_thigh - theta_HAT (the hip origin's 180 deg turn makes the
   // thigh's world angle theta_thigh - pi), knee and ankle as winter_leg
-  x.q[kHip] = thigh.theta - hat.theta;
-  x.qd[kHip] = thigh.omega - hat.omega;
-  x.qdd[kHip] = thigh.alpha - hat.alpha;
-  x.q[kKnee] = shank.theta - thigh.theta;
-  x.qd[kKnee] = shank.omega - thigh.omega;
-  x.qdd[kKnee] = shank.alpha - thigh.alpha;
-  x.q[kAnkle] = foot.theta - shank.theta;
-  x.qd[kAnkle] = foot.omega - shank.omega;
-  x.qdd[kAnkle] = foot.alpha - shank.alpha;
+  set_relative_angle(x, kHip, thigh, hat);
+  set_relative_angle(x, kKnee, shank, thigh);
+  set_relative_angle(x, kAnkle, foot, shank);
   // phantoms: thigh origin relative to the 1/2 HAT's hip point, knee and ankle as winter_leg
   const auto& hip_origin = p.origin[kHipX];
   if (hip_origin[1] != 0.0 || hip_origin[2] != 0.0) {
