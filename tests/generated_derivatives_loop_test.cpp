@@ -2,9 +2,9 @@
 // of the same header (derivative_tests.hpp): the 24-dof planar chain
 // (tests/models/planar_chain24.urdf, symbolic parameters), whose forward_dynamics and
 // forward_dynamics_derivatives are loops over M's packed rows, the random 3D tree of
-// 28 dof (tests/models/random_tree28.urdf), whose inverse_dynamics_derivatives and
-// regressor are loops over inverse_dynamics_directional and inverse_dynamics_from_parameters
-// (derivative_form), and the random 7-dof tree (tests/models/random_tree7.urdf) generated
+// 28 dof (tests/models/random_tree28.urdf), whose inverse_dynamics_derivatives is the
+// derivative recursion as loops over the tree and whose regressor loops over
+// inverse_dynamics_from_parameters (derivative_form), and the random 7-dof tree (tests/models/random_tree7.urdf) generated
 // with `--derivatives loop`, every derivative function a loop.
 #include "derivative_tests.hpp"
 

@@ -47,8 +47,8 @@ TEST(RandomUrdf, LoaderAcceptsTwentySeeds) {
 }
 
 // the largest tree mbgen generates (64 dof, 3D, branched) still generates with every
-// function: the derivative functions of a tree this large are loops over the
-// directional derivative and the parameter form, not unrolled n^2 programs
+// function: the derivative functions of a tree this large are loops (the derivative
+// recursion over the tree, the regressor over the parameter form), not unrolled n^2 programs
 TEST(RandomUrdf, LargestTreeGeneratesEveryFunction) {
   if (!std::ifstream(kScript).good()) GTEST_SKIP() << "no " << kScript;
   const auto dir = mbgen::test::scratch("random_urdf_64");
@@ -60,7 +60,8 @@ TEST(RandomUrdf, LargestTreeGeneratesEveryFunction) {
       mbgen::test::run_generator(dir, "generate '" + urdf + "' --out '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string derivatives = mbgen::test::slurp(dir / "out" / "tree64" / "derivatives.hpp");
-  EXPECT_NE(derivatives.find("inverse_dynamics_directional(q, qd, qdd, e, zero)"), std::string::npos);
+  EXPECT_NE(derivatives.find("static constexpr int kParent[kDof]"), std::string::npos);
+  EXPECT_NE(derivatives.find("products per entry) as loops over the tree"), std::string::npos);
   const std::string regressor = mbgen::test::slurp(dir / "out" / "tree64" / "regressor.hpp");
   EXPECT_NE(regressor.find("std::array<Eigen::Matrix<typename DerivedQ::Scalar, kDof, 10>, kMovingBodyCount> regressor("),
             std::string::npos);

@@ -102,14 +102,16 @@ TEST(RneaDerivatives, SeededRandomTrees) {
 }
 
 // the emitted headers say which form they hold: the random 7-dof tree gets the recursion
-// (it costs fewer flops there than forward mode), and loops with --derivatives loop
+// (it costs fewer flops there than forward mode) unrolled, and as loops over the tree with
+// --derivatives loop
 TEST(RneaDerivatives, HeadersStateTheirForm) {
   const std::filesystem::path models = std::filesystem::path(MBGEN_BINARY_DIR) / "tests" / "mbgen_models";
   const std::string unrolled = mbgen::test::slurp(models / "mbgen_tree7" / "tree7" / "derivatives.hpp");
   EXPECT_NE(unrolled.find("analytical Newton-Euler derivative recursion in world axes"), std::string::npos);
   const std::string loop = mbgen::test::slurp(models / "mbgen_tree7_loop" / "tree7_loop" / "derivatives.hpp");
-  EXPECT_NE(loop.find("One inverse_dynamics_directional per column"), std::string::npos);
-  EXPECT_EQ(loop.find("analytical Newton-Euler derivative recursion"), std::string::npos);
+  EXPECT_NE(unrolled.find("per entry), unrolled."), std::string::npos);
+  EXPECT_NE(loop.find("products per entry) as loops over the tree"), std::string::npos);
+  EXPECT_EQ(loop.find("per entry), unrolled."), std::string::npos);
   EXPECT_NE(loop.find("derivatives loop"), std::string::npos);  // the option, in the banner
 }
 

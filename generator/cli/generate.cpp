@@ -130,8 +130,8 @@ void add_generate_command(CLI::App& app, int& result) {
   add_inertia_option(*cmd, opts->inertia);
   add_snap_angles_option(*cmd, opts->snap_angles);
   cmd->add_option("--derivatives", opts->derivatives,
-                  "auto: the derivative functions unrolled or as loops by the work they cost (loops on large trees); "
-                  "unrolled or loop: that form for all of them (loops compile faster)")
+                  "auto: the derivative functions unrolled or as loops over the tree by their size (loops past 12000 "
+                  "operations); unrolled or loop: that form for all of them (loops compile faster)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");

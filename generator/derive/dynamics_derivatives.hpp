@@ -49,22 +49,31 @@ InverseDynamicsDirectional inverse_dynamics_directional(const SymModel& model, c
                                                         Program& program);
 
 /// How the derivative functions are emitted: all entries as one straight-line program,
-/// or, for large trees, as loops over the directions (inverse_dynamics_directional)
-/// and the parameters (inverse_dynamics_from_parameters), whose straight-line size
-/// grows as n instead of n^2.
+/// or, for large trees, as loops: the derivative recursion over the tree's arrays
+/// (templates/inverse_dynamics_derivatives_loop.in) and the regressor over the
+/// parameters (inverse_dynamics_from_parameters), whose straight-line size grows as n
+/// instead of n^2.
 enum class DerivativeForm { kUnrolled, kLoop };
 
-/// What `mbgen generate --derivatives` asks for: the form by the work it costs, or
-/// one form for every derivative function. Past kMaxUnrolledDerivativeWork, kUnrolled
-/// gets the partials by the world recursion alone (rnea_derivatives.hpp: the 28-dof 3D
-/// tree's cost 37 700 flops, against 1 000 000 for the loop's 2n directional
-/// derivatives) but g++ needs minutes for straight-line functions that long (a 36-dof
-/// tree's 58 600 flops: 240 s and 1.6 GB at -O2 on a loaded 2-core machine), so kAuto
-/// keeps loops there.
+/// What `mbgen generate --derivatives` asks for: the form by its size, or one form for
+/// every derivative function. kAuto unrolls the partials when they cost at most
+/// kMaxUnrolledDerivativeFlops; kUnrolled past kMaxUnrolledDerivativeWork gets them by
+/// the world recursion alone (rnea_derivatives.hpp), straight-line, which g++ needs
+/// minutes for on large trees (a 36-dof tree's 58 600 flops: 240 s and 1.6 GB at -O2 on
+/// a loaded 2-core machine).
 enum class DerivativeChoice { kAuto, kUnrolled, kLoop };
 
+/// Largest straight-line partials (flops of d tau / dq and d tau / dqd together) that
+/// kAuto unrolls. Measured at -O2 (g++ 12, 2-core machine): random 3D chains' unrolled
+/// inverse_dynamics_derivatives of 16 200, 22 700 and 31 500 flops (12, 16, 20 dof)
+/// compile in 8.2, 11.8 and 19.2 s and run as fast as the loop form (4.3-5.1 against
+/// 4.6-5.0 us at 12 dof, 7.9-10.3 against 9.9-12.7 us at 20), while where the model's
+/// zeros make the unrolled program small it is far faster: chinup14 2 200 flops,
+/// arm7 7 700 (1.5 against 1.9 us on a random 7-dof tree), the 32-dof planar chain 11 700.
+inline constexpr long kMaxUnrolledDerivativeFlops = 12000;
+
 /// Largest n times the inverse dynamics' flops for which forward-mode differentiation
-/// is tried and the regressor unrolled. Forward mode costs a few times n/2 inverse
+/// is tried (and the partials derived for kAuto's choice) and the regressor unrolled. Forward mode costs a few times n/2 inverse
 /// dynamics (chinup14: 9x at 14 dof, 3 500; the 32-dof planar chain: 30x, 30 700; a
 /// 7-dof 3D arm: 8x, 16 400), the loops 2n directional derivatives of 2.2-2.4 inverse
 /// dynamics each. A random 3D tree of 28 dof (215 000) is past it, where forward mode

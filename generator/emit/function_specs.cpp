@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace mbgen {
 
 Shape vector_shape(int n) { return {"kDof", "1", n, 1, false}; }
@@ -147,19 +149,90 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
   return ops;
 }
 
+// the loops of inverse_dynamics_derivatives_loop.in, counted as they are written: per tree
+// position the motions (72 mul, 60 add; a hinge's S_v = o x e 6 and 3 more), the link's force
+// and coupling (106, 86), the subtree sums (34 adds below a parent) and the column vectors
+// (168, 132); per packed entry (an ancestor or the position itself) 12 and 10, per strict
+// ancestor 19 and 16 more
+OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<bool>& revolute) {
+  const auto n = static_cast<long>(tree.parent.size());
+  const auto packed = static_cast<long>(tree.row.size());
+  const long hinges = std::count(revolute.begin(), revolute.end(), true);
+  const long roots = std::count(tree.parent.begin(), tree.parent.end(), -1);
+  OpCount ops;
+  ops.muls = n * (72 + 106 + 168) + 6 * hinges + 12 * packed + 19 * (packed - n);
+  ops.adds = n * (60 + 86 + 132) + 3 * hinges + 34 * (n - roots) + 10 * packed + 16 * (packed - n);
+  return ops;
+}
+
+// The straight-line inputs of inverse_dynamics_derivatives_loop.in by tree position: each
+// joint's world axis and child origin (hinges), and the mass, first moment and inertia
+// about the world origin of the bodies it moves (its child and what is welded to it)
+std::vector<Output> world_recursion_loop_inputs(const SymModel& sm, const CoordinateTree& tree,
+                                                const std::vector<bool>& revolute, Program& program) {
+  const Model& model = sm.model();
+  const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
+  const WorldInertia own = body_inertia_world(sm, kin, program);
+  const std::size_t n = tree.coordinate.size();
+  std::vector<int> position(n);
+  for (std::size_t i = 0; i < n; ++i) position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
+  std::vector<int> link(model.bodies.size(), -1);
+  for (const Joint& joint : model.joints)
+    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
+                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
+                                                      : link[static_cast<std::size_t>(joint.parent)];
+  std::vector<GiNaC::ex> mass(n, 0);
+  std::vector<sym::Vec3> moment(n, sym::zero3());
+  std::vector<sym::Mat3> inertia(n, {sym::zero3(), sym::zero3(), sym::zero3()});
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    if (link[b] < 0) continue;  // welded to the root
+    const auto i = static_cast<std::size_t>(link[b]);
+    mass[i] += own.mass[b];
+    for (std::size_t r = 0; r < 3; ++r) {
+      moment[i][r] += own.first_moment[b][r];
+      for (std::size_t c = 0; c < 3; ++c) inertia[i][r][c] += own.inertia[b][r][c];
+    }
+  }
+  std::vector<Output> out;
+  const auto add = [&out](std::string lvalue, const GiNaC::ex& value) {
+    if (!value.is_zero()) out.push_back({std::move(lvalue), value});
+  };
+  constexpr std::size_t kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto joint = static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(tree.coordinate[i])]);
+    const auto child = static_cast<std::size_t>(model.joints[joint].child);
+    for (std::size_t r = 0; r < 3; ++r) {
+      add(fmt::format("axis({}, {})", r, i), kin.joint_axis[joint][r]);
+      if (revolute[i]) add(fmt::format("origin({}, {})", r, i), kin.pose[child].origin[r]);
+      add(fmt::format("moment({}, {})", r, i), moment[i][r]);
+    }
+    add(fmt::format("mass[{}]", i), mass[i]);
+    for (std::size_t e = 0; e < 6; ++e) add(fmt::format("inertia({}, {})", e, i), inertia[i][kRow[e]][kCol[e]]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
                                            DerivativeChoice choice) {
   const int n = sm.dof();
-  // forward mode only where its work is moderate; past that loops, or the world
-  // recursion alone when unrolled derivatives are asked for
+  // forward mode only where its work is moderate, past that the world recursion alone when
+  // unrolled derivatives are asked for; auto unrolls partials of moderate size, else loops
   const bool small = derivative_form(sm.model(), count_flops(program, d.inverse_dynamics)) == DerivativeForm::kUnrolled;
-  const bool unrolled = choice == DerivativeChoice::kAuto ? small : choice == DerivativeChoice::kUnrolled;
+  const bool unrolled_regressor = choice == DerivativeChoice::kAuto ? small : choice == DerivativeChoice::kUnrolled;
   PartialsMethod method = PartialsMethod::kWorldRecursion;
   InverseDynamicsPartials id;
-  if (unrolled && small) id = inverse_dynamics_partials(sm, d, program, &method);
-  else if (unrolled) id = rnea_partials_world(sm, joint_frames(sm, program), program);
+  bool unrolled = false;
+  if (choice != DerivativeChoice::kLoop && small) {
+    id = inverse_dynamics_partials(sm, d, program, &method);
+    std::vector<GiNaC::ex> entries = id.dtau_dq;
+    entries.insert(entries.end(), id.dtau_dqd.begin(), id.dtau_dqd.end());
+    unrolled = choice == DerivativeChoice::kUnrolled || count_flops(program, entries) <= kMaxUnrolledDerivativeFlops;
+  } else if (choice == DerivativeChoice::kUnrolled) {
+    id = rnea_partials_world(sm, joint_frames(sm, program), program);
+    unrolled = true;
+  }
   std::vector<FunctionSpec> specs;
 
   // the directional derivative, and the inverse dynamics of the inertial parameters
@@ -188,11 +261,31 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                        "/// 6-vector dot products per entry), unrolled.";
     idd.fields = {{"dtau_dq", matrix_shape(n), id.dtau_dq}, {"dtau_dqd", matrix_shape(n), id.dtau_dqd}};
   } else {
-    idd.brief += "\n/// One inverse_dynamics_directional per column (a loop: the unrolled Jacobians of a tree this\n"
-                 "/// large would grow as n^2).";
+    idd.brief += "\n/// The analytical Newton-Euler derivative recursion in world axes (one or two 6-vector dot\n"
+                 "/// products per entry) as loops over the tree: the joints' world axes and origins and the links'\n"
+                 "/// inertias straight-line, the spatial algebra numeric (compiles in seconds at any size).";
+    const CoordinateTree tree = coordinate_tree(sm.model());
+    std::vector<bool> revolute;
+    std::string flags;
+    for (const int k : tree.coordinate) {
+      revolute.push_back(sm.model().coordinate_joint(k).type == JointType::kRevolute);
+      flags += std::string(flags.empty() ? "" : ", ") + (revolute.back() ? "true" : "false");
+    }
+    std::string root_acceleration;
+    for (const GiNaC::ex& g : sm.gravity)
+      root_acceleration += fmt::format("{}S({})", root_acceleration.empty() ? "" : ", ",
+                                       format_double(g.is_zero() ? 0.0 : -GiNaC::ex_to<GiNaC::numeric>(g.evalf()).to_double()));
     idd.template_file = "inverse_dynamics_derivatives_loop.in";
-    idd.template_inputs = {"q", "qd", "qdd", "p"};
-    idd.calls = {{"inverse_dynamics_directional", 2L * n}};
+    idd.template_inputs = {"qd", "qdd"};
+    idd.extra = world_recursion_loop_inputs(sm, tree, revolute, program);
+    idd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                           {"PARENTS", int_list(tree.parent)},
+                           {"REVOLUTE", flags},
+                           {"ROW_STARTS", int_list(tree.row_start)},
+                           {"ROWS", int_list(tree.row)},
+                           {"PACKED", std::to_string(tree.row.size())},
+                           {"ROOT_ACCELERATION", root_acceleration}};
+    idd.template_ops = world_recursion_loop_ops(tree, revolute);
   }
   specs.push_back(std::move(idd));
 
@@ -250,7 +343,7 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                    "/// the body frame, I the inertia about the body frame origin, body axes).",
                    {"q", "qd", "qdd"}, "Y, kDof x kInertialParameters", "Y",
                    {"kDof", "kInertialParameters", n, columns, false}, {}, "Inputs are finite."};
-  if (unrolled) {
+  if (unrolled_regressor) {
     reg.values = inertial_regressor(pid, program);
   } else {
     reg.brief += "\n/// One inverse_dynamics_from_parameters per column (a loop, for a tree this large).";

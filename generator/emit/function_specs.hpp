@@ -81,7 +81,8 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
 
 /// inverse_dynamics_derivatives, forward_dynamics_derivatives, regressor and
 /// inertial_parameters; the unrolled forward-dynamics derivatives add their solves to `program`.
-/// \param choice: unrolled or loops by the work (kAuto: derivative_form), or one form for all
+/// \param choice: unrolled or loops by their size (kAuto: kMaxUnrolledDerivativeFlops, and
+/// derivative_form for the regressor), or one form for all
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
                                            DerivativeChoice choice = DerivativeChoice::kAuto);
 

@@ -258,7 +258,6 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
     if (file == "forward_dynamics_derivatives_loop.in")
       values.emplace("CALL_ARGS", fmt::format("q.template cast<S>(), qd.template cast<S>(), {}.qdd{}", spec.result,
                                               mode == ParamMode::kSymbolic ? ", p" : ""));
-    if (file == "inverse_dynamics_derivatives_loop.in") values.emplace("P", mode == ParamMode::kSymbolic ? ", p" : "");
   } else if (file == "regressor_loop.in") {
     const bool blocks = values.erase("BLOCKS") > 0;
     values.emplace("RETURN_TYPE", blocks ? fmt::format("std::array<Eigen::Matrix<{}, kDof, 10>, kMovingBodyCount>", sig.scalar)
