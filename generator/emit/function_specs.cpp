@@ -298,11 +298,11 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
                    "r", {}, {}};
   fdd.result_struct = "ForwardDynamicsDerivatives";
   const CoordinateTree tree = coordinate_tree(sm.model());
-  fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                         {"ROW_STARTS", int_list(tree.row_start)},
-                         {"ROWS", int_list(tree.row)},
-                         {"PACKED", std::to_string(tree.row.size())}};
   if (!unrolled || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+    fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                           {"ROW_STARTS", int_list(tree.row_start)},
+                           {"ROWS", int_list(tree.row)},
+                           {"PACKED", std::to_string(tree.row.size())}};
     fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
     fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
     fdd.template_file = "forward_dynamics_derivatives_loop.in";
@@ -312,8 +312,7 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
     fdd.calls = {{"inverse_dynamics_derivatives", 1}};
   } else {
     fdd.brief += "\n/// The factorisation, the forward dynamics, M^-1 (by the tree's sparsity) and the partials\n"
-                 "/// straight-line, then the 2n solves as row operations over the tree.";
-    fdd.template_ops = ltdl_solve_loop_ops(tree, 2L * n);
+                 "/// straight-line, then the solves of the partials' structurally non-zero columns, two at a time.";
     std::vector<GiNaC::ex> tau;
     for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
     const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, id, tau, program);
@@ -321,6 +320,23 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
     fdd.fields = {{"qdd", vector_shape(n), fd.qdd}, {"dqdd_dtau", matrix_shape(n), fd.inverse}};
     const auto un = static_cast<std::size_t>(n);
     for (std::size_t k = 0; k < un; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.factor.pivot()[k]});
+    // the right-hand sides [-dtau/dq, -dtau/dqd] keep only their structurally non-zero columns
+    // (M^-1 keeps a zero column zero): chinup14's bar slides give four zero columns of 28
+    std::vector<std::size_t> q_columns, qd_columns;
+    for (std::size_t j = 0; j < un; ++j) {
+      bool q_used = false, qd_used = false;
+      for (std::size_t k = 0; k < un; ++k) {
+        q_used = q_used || !fd.dtau_dq[k * un + j].is_zero();
+        qd_used = qd_used || !fd.dtau_dqd[k * un + j].is_zero();
+      }
+      if (q_used) q_columns.push_back(j);
+      if (qd_used) qd_columns.push_back(j);
+    }
+    const std::size_t used = q_columns.size() + qd_columns.size(), columns = used + used % 2;
+    std::vector<long> packed_column(2 * un, -1);
+    for (std::size_t c = 0; c < q_columns.size(); ++c) packed_column[q_columns[c]] = static_cast<long>(c);
+    for (std::size_t c = 0; c < qd_columns.size(); ++c)
+      packed_column[un + qd_columns[c]] = static_cast<long>(q_columns.size() + c);
     // in tree order: L's packed rows (off the diagonal), D^-1 and the right-hand sides' rows
     for (std::size_t a = 0; a < un; ++a) {
       const auto ka = static_cast<std::size_t>(tree.coordinate[a]);
@@ -328,11 +344,46 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
         fdd.extra.push_back({fmt::format("m[{}]", t), fd.factor.l(ka, static_cast<std::size_t>(tree.coordinate[static_cast<std::size_t>(tree.row[t])]))});
       fdd.extra.push_back({fmt::format("inv_d[{}]", a), fd.factor.inverse_pivot()[ka]});
       for (std::size_t j = 0; j < un; ++j) {
-        if (!fd.dtau_dq[ka * un + j].is_zero()) fdd.extra.push_back({fmt::format("y({}, {})", a, j), -fd.dtau_dq[ka * un + j]});
+        if (!fd.dtau_dq[ka * un + j].is_zero())
+          fdd.extra.push_back({fmt::format("y({}, {})", a, packed_column[j]), -fd.dtau_dq[ka * un + j]});
         if (!fd.dtau_dqd[ka * un + j].is_zero())
-          fdd.extra.push_back({fmt::format("y({}, {})", a, un + j), -fd.dtau_dqd[ka * un + j]});
+          fdd.extra.push_back({fmt::format("y({}, {})", a, packed_column[un + j]), -fd.dtau_dqd[ka * un + j]});
       }
     }
+    // the solve, two columns at a time with the rows in registers: L^T z = y from the leaves
+    // up, then L x = D^-1 z from the root down; then the columns to their places
+    std::string solve;
+    for (std::size_t a = 0; a < un; ++a) solve += fmt::format("    Eigen::Matrix<S, 1, 2> r{0} = y.template block<1, 2>({0}, c);\n", a);
+    for (std::size_t a = un; a-- > 0;)
+      for (int t = tree.row_start[a] + 1; t < tree.row_start[a + 1]; ++t)
+        solve += fmt::format("    r{} -= m[{}] * r{};\n", tree.row[static_cast<std::size_t>(t)], t, a);
+    for (std::size_t a = 0; a < un; ++a) {
+      solve += fmt::format("    r{0} *= inv_d[{0}];\n", a);
+      for (int t = tree.row_start[a] + 1; t < tree.row_start[a + 1]; ++t)
+        solve += fmt::format("    r{} -= m[{}] * r{};\n", a, t, tree.row[static_cast<std::size_t>(t)]);
+    }
+    for (std::size_t a = 0; a < un; ++a) solve += fmt::format("    y.template block<1, 2>({0}, c) = r{0};\n", a);
+    // runs of consecutive columns, copied as row blocks
+    std::string scatter;
+    const auto scatter_runs = [&scatter, &tree, &fdd](const std::string& member, const std::vector<std::size_t>& cols,
+                                                      std::size_t first) {
+      for (std::size_t c = 0; c < cols.size();) {
+        std::size_t end = c + 1;
+        while (end < cols.size() && cols[end] == cols[end - 1] + 1) ++end;
+        for (std::size_t a = 0; a < tree.coordinate.size(); ++a)
+          scatter += fmt::format("  {}.{}.template block<1, {}>({}, {}) = y.template block<1, {}>({}, {});\n", fdd.result,
+                                 member, end - c, tree.coordinate[a], cols[c], end - c, a, first + c);
+        c = end;
+      }
+    };
+    scatter_runs("dqdd_dq", q_columns, 0);
+    scatter_runs("dqdd_dqd", qd_columns, q_columns.size());
+    const std::size_t solved = std::max<std::size_t>(columns, 2);  // (a model whose partials are all zero: 2)
+    fdd.template_ops = ltdl_solve_loop_ops(tree, static_cast<long>(solved));
+    fdd.template_values = {{"PACKED", std::to_string(tree.row.size())},
+                           {"COLUMNS", std::to_string(solved)},
+                           {"SOLVE", solve},
+                           {"SCATTER", scatter}};
   }
   specs.push_back(std::move(fdd));
 
