@@ -3,25 +3,21 @@
 // linearised pendulum; the constraints at the solution; a passive joint of the
 // generated arm2 checked with the numeric RNEA; each with the exact and the
 // limited-memory Hessian, which must agree; the planner's Jacobian and gradient
-// against central differences of its own functions, its exact Hessian against
-// central differences of its exact Lagrangian gradient; errors.
+// against central differences of its own functions; progress, Ipopt's failures, errors.
+// The Hessians' own tests are in collocation_hessian_test.cpp.
 #include <mbgen/collocation.hpp>
 #include <mbgen/rnea.hpp>
 
+#include "collocation_adapters.hpp"
 #include "model_io.hpp"
 #include "paths.hpp"
 #include "test_models.hpp"
 #include "tolerances.hpp"
 
-#include "arm2.hpp"
-#include "arm3d.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace {
@@ -30,134 +26,19 @@ using mbgen::CollocationCost;
 using mbgen::CollocationHessian;
 using mbgen::CollocationOptions;
 using mbgen::CollocationResult;
-
-constexpr CollocationHessian kBothHessians[] = {CollocationHessian::kExact, CollocationHessian::kLimitedMemory};
-
-// tau = A qdd + D qd + K q: linear dynamics, so every derivative is a constant matrix.
-struct LinearDynamics {
-  Eigen::MatrixXd a, d, k;
-  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
-    return a * qdd + d * qd + k * q;
-  }
-  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd&) const { return a; }
-  void inverse_dynamics_derivatives(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
-    dtau_dq = k;
-    dtau_dqd = d;
-  }
-  // linear dynamics: every second derivative is zero
-  Eigen::MatrixXd inverse_dynamics_hessian(const Eigen::VectorXd& q, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                           const Eigen::VectorXd&) const {
-    return Eigen::MatrixXd::Zero(3 * q.size(), 3 * q.size());
-  }
-};
-
-// An adapter without inverse_dynamics_hessian, as written before the exact Hessian.
-template <class Dynamics>
-struct WithoutHessian {
-  Dynamics dynamics;
-  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
-    return dynamics.inverse_dynamics(q, qd, qdd);
-  }
-  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const { return dynamics.mass_matrix(q); }
-  void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
-    dynamics.inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
-  }
-};
-static_assert(mbgen::kHasInverseDynamicsHessian<LinearDynamics>);
-static_assert(!mbgen::kHasInverseDynamicsHessian<WithoutHessian<LinearDynamics>>);
-
-LinearDynamics double_integrator(int n) {
-  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, n);
-  return {Eigen::MatrixXd::Identity(n, n), zero, zero};
-}
-
+using mbgen::test::Arm2AutoDiffDynamics;
+using mbgen::test::Arm2Dynamics;
+using mbgen::test::Arm3dDynamics;
+using mbgen::test::double_integrator;
+using mbgen::test::LinearDynamics;
+using mbgen::test::max_abs;
+using mbgen::test::recomputed_violation;
+using mbgen::test::rest_to_rest;
+using mbgen::test::WithoutHessian;
 namespace arm2 = mbgen::models::arm2;
-
-// The generated arm2 header as a planner adapter, with its emitted derivatives.
-struct Arm2Dynamics {
-  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
-    return arm2::inverse_dynamics(q, qd, qdd);
-  }
-  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const { return arm2::mass_matrix(q); }
-  void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
-    const auto d = arm2::inverse_dynamics_derivatives(q, qd, qdd);
-    dtau_dq = d.dtau_dq;
-    dtau_dqd = d.dtau_dqd;
-  }
-  Eigen::MatrixXd inverse_dynamics_hessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                           const Eigen::VectorXd& qdd, const Eigen::VectorXd& lambda) const {
-    return mbgen::autodiff_inverse_dynamics_hessian<arm2::kDof>(
-        [](const auto& a, const auto& b, const auto& c) { return arm2::inverse_dynamics_derivatives(a, b, c); },
-        [](const auto& a) { return arm2::mass_matrix(a); }, q, qd, qdd, lambda);
-  }
-};
-
 namespace arm3d = mbgen::models::arm3d;
 
-// The generated 4-dof 3D arm, whose Hessian has no structural zeros inside its blocks
-// (arm2's tau does not depend on the shoulder angle).
-struct Arm3dDynamics {
-  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
-    return arm3d::inverse_dynamics(q, qd, qdd);
-  }
-  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const { return arm3d::mass_matrix(q); }
-  void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
-    const auto d = arm3d::inverse_dynamics_derivatives(q, qd, qdd);
-    dtau_dq = d.dtau_dq;
-    dtau_dqd = d.dtau_dqd;
-  }
-  Eigen::MatrixXd inverse_dynamics_hessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                           const Eigen::VectorXd& qdd, const Eigen::VectorXd& lambda) const {
-    return mbgen::autodiff_inverse_dynamics_hessian<arm3d::kDof>(
-        [](const auto& a, const auto& b, const auto& c) { return arm3d::inverse_dynamics_derivatives(a, b, c); },
-        [](const auto& a) { return arm3d::mass_matrix(a); }, q, qd, qdd, lambda);
-  }
-};
-
-// The same with the derivatives by automatic differentiation through the emitted
-// inverse_dynamics (autodiff_inverse_dynamics_derivatives).
-struct Arm2AutoDiffDynamics : Arm2Dynamics {
-  void inverse_dynamics_derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                    Eigen::MatrixXd& dtau_dq, Eigen::MatrixXd& dtau_dqd) const {
-    mbgen::autodiff_inverse_dynamics_derivatives<arm2::kDof>(
-        [](const auto& a, const auto& b, const auto& c) { return arm2::inverse_dynamics(a, b, c); }, q, qd, qdd, dtau_dq,
-        dtau_dqd);
-  }
-};
-
-double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
-
-// The defects and the dynamics of a solution, recomputed here from its node values.
-template <class Dynamics>
-double recomputed_violation(const Dynamics& dynamics, const CollocationResult& r) {
-  double worst = 0.0;
-  const Eigen::Index nodes = r.t.size();
-  for (Eigen::Index k = 0; k < nodes; ++k) {
-    const Eigen::VectorXd tau = dynamics.inverse_dynamics(r.q.row(k).transpose(), r.qd.row(k).transpose(),
-                                                          r.qdd.row(k).transpose());
-    worst = std::max(worst, max_abs(tau - r.tau.row(k).transpose()));
-    if (k + 1 == nodes) break;
-    const double h = r.t[k + 1] - r.t[k];
-    worst = std::max(worst, max_abs(r.q.row(k + 1) - r.q.row(k) - 0.5 * h * (r.qd.row(k) + r.qd.row(k + 1))));
-    worst = std::max(worst, max_abs(r.qd.row(k + 1) - r.qd.row(k) - 0.5 * h * (r.qdd.row(k) + r.qdd.row(k + 1))));
-  }
-  return worst;
-}
-
-CollocationOptions rest_to_rest(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2, double t1, double t2, int n) {
-  CollocationOptions o;
-  o.t1 = t1;
-  o.t2 = t2;
-  o.intervals = n;
-  o.q1 = q1;
-  o.q2 = q2;
-  o.qd1 = o.qd2 = Eigen::VectorXd::Zero(q1.size());
-  return o;
-}
+constexpr CollocationHessian kBothHessians[] = {CollocationHessian::kExact, CollocationHessian::kLimitedMemory};
 
 // Cost acceleration on the double integrator is the LQ problem, whose optimum is
 // the cubic of LqPlan. The trapezoid rule integrates the cubic's quadratic qd with
@@ -347,105 +228,6 @@ TEST(Collocation, JacobianAndGradientMatchCentralDifferences) {
 
 TEST(Collocation, AutoDiffDerivativesGiveTheSameCheckedJacobian) {
   expect_derivatives_match_central_differences<Arm2AutoDiffDynamics>(6);
-}
-
-// A random point of a transcription with random multipliers (every cost, one torque
-// weight 0): the exact Hessian of the Lagrangian sigma f + lambda^T g against central
-// differences of its exact gradient sigma grad f + J^T lambda (both checked above against
-// differences of f and g), column by column, the lower triangle mirrored. Every
-// entry outside the structure must be zero: the dense comparison covers them.
-template <class Dynamics>
-void expect_hessian_matches_central_differences(int dof, unsigned seed) {
-  const Dynamics dynamics;
-  mbgen::test::Rng rng(seed);
-  CollocationOptions o = rest_to_rest(rng.vector(dof, -1, 1), rng.vector(dof, -1, 1), 0.1, 0.9, 3);
-  o.acceleration_regularization = 0.3;
-  o.torque_weight = rng.vector(dof, 0.5, 2);
-  o.torque_weight[dof - 1] = 0.0;  // no (tau, tau) entry for it
-  for (const CollocationCost cost : {CollocationCost::kAcceleration, CollocationCost::kTorque, CollocationCost::kEnergy}) {
-    SCOPED_TRACE("cost " + std::to_string(static_cast<int>(cost)));
-    o.cost = cost;
-    const mbgen::CollocationTranscription<Dynamics> problem(dynamics, o);
-    const int nv = problem.variable_count(), nc = problem.constraint_count();
-    const Eigen::VectorXd x = rng.vector(nv, -2, 2), lambda = rng.vector(nc, -3, 3);
-    const double sigma = rng.uniform(0.5, 2);
-    const auto lagrangian_gradient = [&](const Eigen::VectorXd& at) {
-      Eigen::VectorXd grad(nv);
-      problem.gradient(at.data(), grad.data());
-      grad *= sigma;
-      const auto jac = problem.jacobian_triplets(at.data());
-      for (std::size_t e = 0; e < jac.values.size(); ++e) grad[jac.cols[e]] += lambda[jac.rows[e]] * jac.values[e];
-      return grad;
-    };
-    const auto h = problem.hessian_triplets(x.data(), sigma, lambda.data());
-    ASSERT_EQ(h.values.size(), static_cast<std::size_t>(problem.hessian_nonzeros()));
-    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(nv, nv);
-    std::set<std::pair<int, int>> seen;
-    for (std::size_t e = 0; e < h.values.size(); ++e) {
-      const int r = h.rows[e], c = h.cols[e];
-      EXPECT_GE(r, c) << "entry " << e << " is not in the lower triangle";
-      EXPECT_EQ(r / (4 * dof), c / (4 * dof)) << "entry " << e << " couples two nodes";
-      EXPECT_TRUE(seen.emplace(r, c).second) << "entry (" << r << ", " << c << ") twice";
-      dense(r, c) = h.values[e];
-      dense(c, r) = h.values[e];
-    }
-    for (int j = 0; j < nv; ++j) {
-      const double step = mbgen::tol::kHessianFdStep * (1.0 + std::abs(x[j]));
-      Eigen::VectorXd xp = x, xm = x;
-      xp[j] += step;
-      xm[j] -= step;
-      const Eigen::VectorXd fd = (lagrangian_gradient(xp) - lagrangian_gradient(xm)) / (2 * step);
-      for (int i = 0; i < nv; ++i)
-        EXPECT_LT(std::abs(dense(i, j) - fd[i]), mbgen::tol::kHessianFd * (1.0 + std::abs(fd[i])))
-            << "row " << i << " column " << j << ": " << dense(i, j) << " against " << fd[i];
-    }
-  }
-}
-
-TEST(Collocation, ExactHessianMatchesCentralDifferencesOfTheLagrangianGradient) {
-  expect_hessian_matches_central_differences<Arm2Dynamics>(arm2::kDof, 7);
-  expect_hessian_matches_central_differences<Arm3dDynamics>(arm3d::kDof, 8);
-}
-
-// autodiff_inverse_dynamics_hessian computes both triangles of its (q, q), (qd, qd) and
-// (q, qd) blocks; they must agree. Its (qdd, qd) and (qdd, qdd) blocks are zero.
-TEST(Collocation, AutoDiffInverseDynamicsHessianIsSymmetric) {
-  mbgen::test::Rng rng(9);
-  const Arm3dDynamics dynamics;
-  const int n = arm3d::kDof;
-  for (int trial = 0; trial < 8; ++trial) {
-    const Eigen::MatrixXd h = dynamics.inverse_dynamics_hessian(rng.vector(n, -3, 3), rng.vector(n, -2, 2),
-                                                                rng.vector(n, -5, 5), rng.vector(n, -2, 2));
-    ASSERT_EQ(h.rows(), 3 * n);
-    ASSERT_EQ(h.cols(), 3 * n);
-    const Eigen::MatrixXd q_qd = h.topLeftCorner(2 * n, 2 * n);
-    EXPECT_GT(max_abs(q_qd), 0.1) << "trial " << trial;
-    EXPECT_LT(max_abs(q_qd - q_qd.transpose()), mbgen::tol::kHessianSymmetry * max_abs(q_qd)) << "trial " << trial;
-    EXPECT_GT(max_abs(h.block(2 * n, 0, n, n)), 0.1) << "trial " << trial;  // dM/dq
-    EXPECT_EQ(max_abs(h.block(2 * n, n, n, 2 * n)), 0.0) << "trial " << trial;
-  }
-}
-
-// kAuto: exact with an adapter that has inverse_dynamics_hessian, limited-memory without;
-// kExact without one is an error that says what is missing.
-TEST(Collocation, HessianChoiceFollowsTheAdapter) {
-  const LinearDynamics with = double_integrator(2);
-  const WithoutHessian<LinearDynamics> without{with};
-  CollocationOptions o = rest_to_rest(Eigen::Vector2d(0, 1), Eigen::Vector2d(1, -1), 0.0, 1.0, 10);
-  o.cost = CollocationCost::kTorque;
-  ASSERT_EQ(o.hessian, CollocationHessian::kAuto);
-  const CollocationResult exact = mbgen::plan_collocation(with, o);
-  const CollocationResult quasi_newton = mbgen::plan_collocation(without, o);
-  EXPECT_EQ(exact.hessian, CollocationHessian::kExact);
-  EXPECT_EQ(quasi_newton.hessian, CollocationHessian::kLimitedMemory);
-  EXPECT_NEAR(exact.objective, quasi_newton.objective, mbgen::tol::kCollocationHessiansCost * exact.objective);
-  o.hessian = CollocationHessian::kExact;
-  try {
-    mbgen::plan_collocation(without, o);
-    ADD_FAILURE() << "kExact accepted without inverse_dynamics_hessian";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("inverse_dynamics_hessian"), std::string::npos) << e.what();
-  }
 }
 
 TEST(Collocation, ProgressIsReportedAndCanStopTheSolve) {
