@@ -113,6 +113,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"inf.urdf", "link 'a'", "'inf' is not a finite number"},
         BadCase{"huge.urdf", "link 'a'", "at most 1e9"},
         BadCase{"short_vector.urdf", "joint 'j1'", "needs 3 numbers"},
-        BadCase{"missing_mass.urdf", "link 'a'", "without <mass>"}));
+        BadCase{"missing_mass.urdf", "link 'a'", "without <mass>"},
+        BadCase{"mimic_cycle.urdf", "joint 'j2'", "a cycle of mimic joints: 'j2' -> 'j3' -> 'j2'"},
+        BadCase{"mimic_unknown.urdf", "joint 'j2'", "<mimic joint=\"j9\">: no joint of that name"},
+        BadCase{"mimic_of_fixed.urdf", "joint 'j3'", "a fixed joint has no position to follow"},
+        BadCase{"mimic_self.urdf", "joint 'j2'", "names the joint itself"},
+        BadCase{"mimic_nan.urdf", "joint 'j2'", "'nan' is not a finite number"}));
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <queue>
@@ -128,6 +129,63 @@ RawModel write_out_multi_dof(const RawModel& raw) {
     out.coordinates = coordinates;
   }
   return out;
+}
+
+}  // namespace
+
+namespace {
+
+// Model::mimics from the <mimic> elements: each names a movable joint other than
+// itself, and following the names from any mimic ends at a joint that is no mimic
+void resolve_mimics(const RawModel& raw, const std::vector<int>& new_joint, Model& model) {
+  std::unordered_map<std::string, int> joint_doc;
+  for (std::size_t i = 0; i < raw.joints.size(); ++i) joint_doc.emplace(raw.joints[i].joint.name, static_cast<int>(i));
+  std::vector<int> follows(raw.joints.size(), kNone);  // document index of the joint each mimic follows
+  for (std::size_t i = 0; i < raw.joints.size(); ++i) {
+    const RawJoint& j = raw.joints[i];
+    if (!j.mimic) continue;
+    const RawMimic& m = *j.mimic;
+    const std::string el = SourceMap::joint_element(j.joint.name);
+    if (!is_movable(j.joint.type) || j.multi != MultiDof::kNone)
+      throw ModelError(raw.file, m.line, el, "<mimic> on a joint that is not revolute, continuous or prismatic");
+    const auto it = joint_doc.find(m.joint);
+    if (it == joint_doc.end())
+      throw ModelError(raw.file, m.line, el, fmt::format("<mimic joint=\"{}\">: no joint of that name", m.joint));
+    if (it->second == static_cast<int>(i))
+      throw ModelError(raw.file, m.line, el, "<mimic> names the joint itself");
+    const RawJoint& target = raw.joints[static_cast<std::size_t>(it->second)];
+    if (!is_movable(target.joint.type))
+      throw ModelError(raw.file, m.line, el,
+                       fmt::format("<mimic joint=\"{}\">: a fixed joint has no position to follow", m.joint));
+    if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset))
+      throw ModelError(raw.file, m.line, el, "<mimic>: multiplier and offset must be finite");
+    follows[i] = it->second;
+  }
+  std::vector<bool> ends(raw.joints.size(), false), on_path(raw.joints.size(), false);  // ends: chain checked
+  for (std::size_t i = 0; i < raw.joints.size(); ++i) {
+    if (follows[i] == kNone) continue;
+    // follow the names; coming back to a joint on the way is a cycle
+    std::vector<int> path{static_cast<int>(i)};
+    on_path[i] = true;
+    for (int at = follows[i]; at != kNone && !ends[static_cast<std::size_t>(at)]; at = follows[static_cast<std::size_t>(at)]) {
+      if (on_path[static_cast<std::size_t>(at)]) {
+        const auto seen = std::find(path.begin(), path.end(), at);
+        const RawJoint& first = raw.joints[static_cast<std::size_t>(*seen)];
+        std::string names;
+        for (auto p = seen; p != path.end(); ++p) names += "'" + raw.joints[static_cast<std::size_t>(*p)].joint.name + "' -> ";
+        throw ModelError(raw.file, first.mimic->line, SourceMap::joint_element(first.joint.name),
+                         fmt::format("a cycle of mimic joints: {}'{}'", names, first.joint.name));
+      }
+      path.push_back(at);
+      on_path[static_cast<std::size_t>(at)] = true;
+    }
+    for (int p : path) {
+      ends[static_cast<std::size_t>(p)] = true;
+      on_path[static_cast<std::size_t>(p)] = false;
+    }
+    const RawMimic& m = *raw.joints[i].mimic;
+    model.mimics.push_back({new_joint[i], new_joint[static_cast<std::size_t>(follows[i])], m.multiplier, m.offset});
+  }
 }
 
 }  // namespace
@@ -281,6 +339,7 @@ Model build_model(const RawModel& given, const ValidationOptions& options) {
     }
   }
 
+  resolve_mimics(raw, new_joint, model);
   validate_model(model, source, options);
   return model;
 }

@@ -47,12 +47,21 @@ struct RawBody {
 ///   x, y, z order, then the rotation about the axis: for a y axis <joint>_tx, _tz, _ry.
 enum class MultiDof { kNone, kFloating, kPlanar };
 
+/// A <mimic> element: the joint's position is multiplier * q_joint + offset.
+struct RawMimic {
+  std::string joint;
+  double multiplier = 1.0;
+  double offset = 0.0;
+  int line = 0;
+};
+
 struct RawJoint {
   Joint joint;  ///< parent, child and coordinate are filled in by build_model
   MultiDof multi = MultiDof::kNone;  ///< when set, joint.type is kFixed until written out
   std::string parent;
   std::string child;
   int line = 0;
+  std::optional<RawMimic> mimic;
 };
 
 struct RawCoordinate {

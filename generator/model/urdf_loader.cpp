@@ -1,6 +1,6 @@
 // URDF (tinyxml2) -> Model. Reads links, joints, origins, axes and inertials;
-// everything else (visual, collision, limit, dynamics, transmission, gazebo,
-// material) is ignored, since rigid-body dynamics does not use it.
+// <mimic> makes a joint follow another (Model::mimics); everything else (visual,
+// collision, limit, dynamics, transmission, gazebo, material) is ignored, since rigid-body dynamics does not use it.
 #include "model_builder.hpp"
 
 #include <fmt/format.h>
@@ -122,6 +122,13 @@ class UrdfReader {
     raw.parent = link_of("parent");
     raw.child = link_of("child");
     origin(e, el, raw.joint.origin_xyz, raw.joint.origin_rpy);
+    if (const tinyxml2::XMLElement* m = single_child(e, "mimic", el)) {
+      // URDF: position = multiplier * position of `joint` + offset; multiplier 1 and offset 0 by default
+      const char* of = m->Attribute("joint");
+      if (!of || !*of) fail(m, el, "<mimic> without a joint attribute");
+      if (raw.multi != MultiDof::kNone) fail(m, el, "<mimic> on a floating or planar joint");
+      raw.mimic = RawMimic{of, real(m, "multiplier", el, false, 1.0), real(m, "offset", el, false, 0.0), m->GetLineNum()};
+    }
     if (raw.multi == MultiDof::kFloating) return raw;     // six coordinates along the parent's axes
     if (raw.joint.type == JointType::kFixed && raw.multi == MultiDof::kNone) return raw;  // an axis means nothing there
     raw.joint.axis = Eigen::Vector3d::UnitX();             // URDF default
@@ -163,18 +170,7 @@ Model load_urdf_model_text(const std::string& text, const std::string& path, con
     if (raw.bodies.size() > kMaxBodies || raw.joints.size() > kMaxBodies)
       throw ModelError(path, e->GetLineNum(), "", fmt::format("more than {} links or joints", kMaxBodies));
     if (tag == "link") raw.bodies.push_back(reader.link(e));
-    else if (tag == "joint") {
-      raw.joints.push_back(reader.joint(e));
-      // not applied yet: say so rather than change the model's dof silently
-      const tinyxml2::XMLElement* mimic = e->FirstChildElement("mimic");
-      if (mimic && options.validation.warning) {
-        const char* of = mimic->Attribute("joint");
-        options.validation.warning(fmt::format(
-            "{}:{}: joint '{}': <mimic joint=\"{}\"> is not applied: mimic joints are not supported yet, so '{}' is "
-            "generated as an independent coordinate", path, mimic->GetLineNum(), raw.joints.back().joint.name,
-            of ? of : "", raw.joints.back().joint.name));
-      }
-    }
+    else if (tag == "joint") raw.joints.push_back(reader.joint(e));
   }
   if (options.gravity) raw.gravity = *options.gravity;
   if (options.snap_angles > 0.0) {

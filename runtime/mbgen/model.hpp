@@ -39,6 +39,17 @@ struct Joint {
   int coordinate = -1;  ///< index into q for a movable joint, -1 for a fixed one
 };
 
+/// A mimic joint (URDF <mimic>): its position follows another joint's,
+/// \f$q_{joint} = multiplier \cdot q_{mimicked} + offset\f$, so its velocity and
+/// acceleration are multiplier times the mimicked joint's. The mimicked joint may be a
+/// mimic itself (a chain); the loaders reject cycles.
+struct Mimic {
+  int joint = -1;     ///< index into Model::joints: the joint that follows
+  int mimicked = -1;  ///< index into Model::joints: the joint it follows, as the file names it
+  double multiplier = 1.0;
+  double offset = 0.0;  ///< rad or m
+};
+
 /// A validated tree of rigid bodies.
 ///
 /// Invariants established by the loaders (model_io):
@@ -47,13 +58,16 @@ struct Joint {
 ///   child of an earlier joint; every other body is the child of exactly one joint;
 /// - coordinates[k] is the joint of generalized coordinate q[k] (the model's
 ///   declared order, for URDF the movable joints in document order), and
-///   joints[coordinates[k]].coordinate == k.
+///   joints[coordinates[k]].coordinate == k;
+/// - a mimic joint (mimics) keeps its coordinate here: q is the full set, and
+///   functions of the reduced system (mbgen generate) take the others only.
 struct Model {
   std::string name;         ///< identifier (file stem unless the file says otherwise)
   std::string source_path;  ///< file it was read from, for messages only
   std::vector<Body> bodies;
   std::vector<Joint> joints;
   std::vector<int> coordinates;
+  std::vector<Mimic> mimics;  ///< in document order; empty for most models
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< m/s^2 in the world frame
 
   int dof() const { return static_cast<int>(coordinates.size()); }
