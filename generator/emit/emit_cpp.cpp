@@ -201,6 +201,17 @@ class Printer {
 
 }  // namespace
 
+std::string string_literal(const std::string& text) {
+  std::string s = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') s += std::string("\\") + ch;
+    else if (c < 0x20 || c >= 0x7f) s += fmt::format("\\{:03o}", c);
+    else s += ch;
+  }
+  return s + "\"";
+}
+
 EmittedBody emit_body(const Program& program, const std::vector<Output>& outputs, CseCache* cache) {
   Cse cse(program, outputs, cache);
   return Printer(cse).run(outputs);

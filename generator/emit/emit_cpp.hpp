@@ -21,6 +21,11 @@ struct EmittedBody {
   std::vector<std::string> inputs_used;
 };
 
+/// Model names are arbitrary text: as a C++ string literal, quotes, backslashes and
+/// bytes outside printable ASCII become escapes (octal, which stops after three
+/// digits), so no name can end the literal or the line.
+std::string string_literal(const std::string& text);
+
 /// Emits the statements computing `outputs` from the temporaries of `program`
 /// they depend on. Temporaries are `const S tN`, numbered in emission order;
 /// sin/cos temporaries keep their names (s3, c3). Inputs are the program's

@@ -94,18 +94,11 @@ std::string forward_dynamics_template(const Model& model) {
                                                                          : "forward_dynamics_loop.in";
 }
 
-// V + G in one function, and forward dynamics computing M and V + G in one body
-// (each sin and cos once) followed by the L^T D L solve: emitted unrolled, or for
-// a large tree (forward_dynamics_form) as loops over its packed rows (forward_dynamics_loop.in)
-std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program) {
   const int n = sm.dof();
-  std::vector<FunctionSpec> specs{
-      {"bias", "bias", "Bias forces h(q, qd) = V(q, qd) + G(q) in one pass (recursive Newton-Euler).", {"q", "qd"},
-       "h, kDof: tau = M(q) qdd + h(q, qd)", "h", vector_shape(n), d.bias},
-      {"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
-       "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd", vector_shape(n), {},
-       kDynamicsPre, {}, forward_dynamics_template(sm.model())}};
-  FunctionSpec& fd = specs.back();
+  FunctionSpec fd{"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
+                  "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd", vector_shape(n), {},
+                  kDynamicsPre, {}, forward_dynamics_template(sm.model())};
   if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
     const CoordinateTree tree = coordinate_tree(sm.model());
     fd.brief += "as loops over the tree.";
@@ -116,7 +109,7 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
                           {"PACKED", std::to_string(tree.row.size())}};
     fd.template_inputs = {"tau"};
     fd.template_ops = ltdl_loop_ops(tree);
-    return specs;
+    return fd;
   }
   std::vector<GiNaC::ex> tau;
   for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
@@ -124,6 +117,18 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
   fd.brief += "unrolled.";
   fd.values = solve.qdd;
   for (int k = 0; k < n; ++k) fd.extra.push_back({fmt::format("pivot[{}]", k), solve.pivot[static_cast<std::size_t>(k)]});
+  return fd;
+}
+
+// V + G in one function, and forward dynamics computing M and V + G in one body
+// (each sin and cos once) followed by the L^T D L solve: emitted unrolled, or for
+// a large tree (forward_dynamics_form) as loops over its packed rows (forward_dynamics_loop.in)
+std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program) {
+  const int n = sm.dof();
+  std::vector<FunctionSpec> specs{
+      {"bias", "bias", "Bias forces h(q, qd) = V(q, qd) + G(q) in one pass (recursive Newton-Euler).", {"q", "qd"},
+       "h, kDof: tau = M(q) qdd + h(q, qd)", "h", vector_shape(n), d.bias}};
+  specs.push_back(forward_dynamics_spec(sm, d, program));
   return specs;
 }
 
@@ -148,6 +153,57 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
 }
 
 }  // namespace
+
+FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
+                                               Program& program) {
+  const int n = sm.dof();
+  FunctionSpec fdd{"forward_dynamics_derivatives", "derivatives",
+                   std::string("Forward dynamics qdd = FD(q, qd, tau) and its partial derivatives, from one\n"
+                               "/// L^T D L factorisation of M: dqdd/dq = -M^-1 dtau/dq and dqdd/dqd = -M^-1 dtau/dqd at\n"
+                               "/// qdd = FD (the partials of inverse_dynamics_derivatives), dqdd/dtau = M^-1.") +
+                       kDerivativeConvention,
+                   {"q", "qd", "tau"}, "qdd (kDof) and dqdd_dq, dqdd_dqd, dqdd_dtau (kDof x kDof each); all NaN when a pivot of M is not positive",
+                   "r", {}, {}};
+  fdd.result_struct = "ForwardDynamicsDerivatives";
+  const CoordinateTree tree = coordinate_tree(sm.model());
+  fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                         {"ROW_STARTS", int_list(tree.row_start)},
+                         {"ROWS", int_list(tree.row)},
+                         {"PACKED", std::to_string(tree.row.size())}};
+  if (!id || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
+    fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
+    fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
+    fdd.template_file = "forward_dynamics_derivatives_loop.in";
+    fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
+    fdd.template_inputs = {"q", "qd", "tau"};
+    fdd.template_ops += ltdl_loop_ops(tree);
+    fdd.calls = {{"inverse_dynamics_derivatives", 1}};
+  } else {
+    fdd.brief += "\n/// The factorisation, the forward dynamics, M^-1 (by the tree's sparsity) and the partials\n"
+                 "/// straight-line, then the 2n solves as row operations over the tree.";
+    fdd.template_ops = ltdl_solve_loop_ops(tree, 2L * n);
+    std::vector<GiNaC::ex> tau;
+    for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
+    const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, *id, tau, program);
+    fdd.template_file = "forward_dynamics_derivatives.in";
+    fdd.fields = {{"qdd", vector_shape(n), fd.qdd}, {"dqdd_dtau", matrix_shape(n), fd.inverse}};
+    const auto un = static_cast<std::size_t>(n);
+    for (std::size_t k = 0; k < un; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.factor.pivot()[k]});
+    // in tree order: L's packed rows (off the diagonal), D^-1 and the right-hand sides' rows
+    for (std::size_t a = 0; a < un; ++a) {
+      const auto ka = static_cast<std::size_t>(tree.coordinate[a]);
+      for (auto t = static_cast<std::size_t>(tree.row_start[a]) + 1; t < static_cast<std::size_t>(tree.row_start[a + 1]); ++t)
+        fdd.extra.push_back({fmt::format("m[{}]", t), fd.factor.l(ka, static_cast<std::size_t>(tree.coordinate[static_cast<std::size_t>(tree.row[t])]))});
+      fdd.extra.push_back({fmt::format("inv_d[{}]", a), fd.factor.inverse_pivot()[ka]});
+      for (std::size_t j = 0; j < un; ++j) {
+        if (!fd.dtau_dq[ka * un + j].is_zero()) fdd.extra.push_back({fmt::format("y({}, {})", a, j), -fd.dtau_dq[ka * un + j]});
+        if (!fd.dtau_dqd[ka * un + j].is_zero())
+          fdd.extra.push_back({fmt::format("y({}, {})", a, un + j), -fd.dtau_dqd[ka * un + j]});
+      }
+    }
+  }
+  return fdd;
+}
 
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
                                            DerivativeChoice choice) {
@@ -196,52 +252,7 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
   }
   specs.push_back(std::move(idd));
 
-  FunctionSpec fdd{"forward_dynamics_derivatives", "derivatives",
-                   std::string("Forward dynamics qdd = FD(q, qd, tau) and its partial derivatives, from one\n"
-                               "/// L^T D L factorisation of M: dqdd/dq = -M^-1 dtau/dq and dqdd/dqd = -M^-1 dtau/dqd at\n"
-                               "/// qdd = FD (the partials of inverse_dynamics_derivatives), dqdd/dtau = M^-1.") +
-                       kDerivativeConvention,
-                   {"q", "qd", "tau"}, "qdd (kDof) and dqdd_dq, dqdd_dqd, dqdd_dtau (kDof x kDof each); all NaN when a pivot of M is not positive",
-                   "r", {}, {}};
-  fdd.result_struct = "ForwardDynamicsDerivatives";
-  const CoordinateTree tree = coordinate_tree(sm.model());
-  fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                         {"ROW_STARTS", int_list(tree.row_start)},
-                         {"ROWS", int_list(tree.row)},
-                         {"PACKED", std::to_string(tree.row.size())}};
-  if (!unrolled || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
-    fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
-    fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
-    fdd.template_file = "forward_dynamics_derivatives_loop.in";
-    fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
-    fdd.template_inputs = {"q", "qd", "tau"};
-    fdd.template_ops += ltdl_loop_ops(tree);
-    fdd.calls = {{"inverse_dynamics_derivatives", 1}};
-  } else {
-    fdd.brief += "\n/// The factorisation, the forward dynamics, M^-1 (by the tree's sparsity) and the partials\n"
-                 "/// straight-line, then the 2n solves as row operations over the tree.";
-    fdd.template_ops = ltdl_solve_loop_ops(tree, 2L * n);
-    std::vector<GiNaC::ex> tau;
-    for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
-    const ForwardDynamicsPartials fd = forward_dynamics_partials(sm, d, id, tau, program);
-    fdd.template_file = "forward_dynamics_derivatives.in";
-    fdd.fields = {{"qdd", vector_shape(n), fd.qdd}, {"dqdd_dtau", matrix_shape(n), fd.inverse}};
-    const auto un = static_cast<std::size_t>(n);
-    for (std::size_t k = 0; k < un; ++k) fdd.extra.push_back({fmt::format("pivot[{}]", k), fd.factor.pivot()[k]});
-    // in tree order: L's packed rows (off the diagonal), D^-1 and the right-hand sides' rows
-    for (std::size_t a = 0; a < un; ++a) {
-      const auto ka = static_cast<std::size_t>(tree.coordinate[a]);
-      for (auto t = static_cast<std::size_t>(tree.row_start[a]) + 1; t < static_cast<std::size_t>(tree.row_start[a + 1]); ++t)
-        fdd.extra.push_back({fmt::format("m[{}]", t), fd.factor.l(ka, static_cast<std::size_t>(tree.coordinate[static_cast<std::size_t>(tree.row[t])]))});
-      fdd.extra.push_back({fmt::format("inv_d[{}]", a), fd.factor.inverse_pivot()[ka]});
-      for (std::size_t j = 0; j < un; ++j) {
-        if (!fd.dtau_dq[ka * un + j].is_zero()) fdd.extra.push_back({fmt::format("y({}, {})", a, j), -fd.dtau_dq[ka * un + j]});
-        if (!fd.dtau_dqd[ka * un + j].is_zero())
-          fdd.extra.push_back({fmt::format("y({}, {})", a, un + j), -fd.dtau_dqd[ka * un + j]});
-      }
-    }
-  }
-  specs.push_back(std::move(fdd));
+  specs.push_back(forward_dynamics_derivatives_spec(sm, d, unrolled ? &id : nullptr, program));
 
   FunctionSpec reg{"regressor", "regressor",
                    "Inertial-parameter regressor Y(q, qd, qdd): inverse_dynamics(q, qd, qdd) = Y pi with\n"

@@ -76,6 +76,15 @@ std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n);
 /// forward_dynamics_form picks the loop, forward_dynamics_loop.in.
 std::string forward_dynamics_template(const Model& model);
 
+/// forward_dynamics of the system `sm` (its model gives the tree of the L^T D L factor);
+/// the unrolled form adds its L^T D L to `program`.
+FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program);
+
+/// forward_dynamics_derivatives of the system `sm`: straight-line from the partials `id`
+/// where given and the tree allows, else loops calling inverse_dynamics_derivatives.
+FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
+                                               Program& program);
+
 /// bias (V + G) and forward_dynamics; the unrolled form adds its L^T D L to `program`.
 std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program);
 

@@ -2,6 +2,7 @@
 
 #include "forward_dynamics.hpp"
 #include "function_specs.hpp"
+#include "mimic_system.hpp"
 #include "model_io.hpp"
 #include "program.hpp"
 #include "templates.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 namespace mbgen {
@@ -154,20 +156,6 @@ std::string ops_doc(const OpCount& body, const OpCount& in_template) {
   return fmt::format("{} in all, of which\n/// {} in the straight-line part and\n/// {} in the loops "
                      "(counted for this tree)",
                      ops_text(all), ops_text(body), ops_text(in_template));
-}
-
-// Model names are arbitrary text: in a string literal, quotes, backslashes
-// and bytes outside printable ASCII become escapes (octal, which stops after
-// three digits), so no name can end the literal or the line.
-std::string string_literal(const std::string& text) {
-  std::string s = "\"";
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') s += std::string("\\") + ch;
-    else if (c < 0x20 || c >= 0x7f) s += fmt::format("\\{:03o}", c);
-    else s += ch;
-  }
-  return s + "\"";
 }
 
 // In a // comment, a control character could start a new line of code and a
@@ -313,7 +301,9 @@ bool is_identifier(const std::string& s) {
 namespace {
 
 // derivation and emission, after generate_headers has checked the limits
-std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& options, const SymModel& sm, Program& program,
+// (mimic: the reduced system of a model with mimic joints, else null)
+std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& options, const SymModel& sm,
+                                    const MimicSystem* mimic, Program& program,
                                     std::map<std::string, std::string>& tpl, const std::string& hash,
                                     const std::function<void(const std::string&)>& progress,
                                     const std::function<void()>& check_interrupt) {
@@ -361,6 +351,12 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       constraint_holonomic += std::string(constraint_holonomic.empty() ? "" : ", ") + (row.holonomic() ? "true" : "false");
     }
   }
+  if (mimic) {
+    start = Clock::now();
+    mimic->reduce(specs, program);
+    progress(fmt::format("reduced to {} independent coordinates ({} mimic joints): {} temporaries in all, {:.2f} s",
+                         mimic->reduction().dof(), model.mimics.size(), program.temps().size(), seconds(start)));
+  }
 
   std::vector<EmittedFunction> functions;
   CseCache cache;  // the functions share most of the program's nodes
@@ -386,6 +382,10 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
                                 "templates: {}\n",
                                 MBGEN_VERSION, sources, comment_text(options.option_summary),
                                 constrained ? "constraints, " : "", hash);
+    if (mimic) {
+      b += "// Mimic joints, not coordinates (kMimics):\n";
+      for (const std::string& line : mimic->relations()) b += "//   " + comment_text(line) + "\n";
+    }
     if (!fs.empty()) b += "// Operation counts:\n";
     for (const EmittedFunction* f : fs) b += fmt::format("//   {}: {}\n", f->name, ops_text(f->ops));
     b.pop_back();
@@ -397,14 +397,19 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   std::vector<std::string> body_names;
   for (const Body& b : model.bodies) body_names.push_back(b.name);
   const std::vector<std::size_t> moving = moving_bodies(model);
+  std::vector<std::string> coordinate_names = model.coordinate_names();
+  if (mimic) {
+    coordinate_names.clear();
+    for (int k : mimic->reduction().independent) coordinate_names.push_back(model.coordinate_joint(k).name);
+  }
   std::string moving_list;
   for (std::size_t k = 0; k < moving.size(); ++k) moving_list += (k ? ", " : "") + std::to_string(moving[k]);
   const std::map<std::string, std::string> info{
       {"BANNER", banner({})},
       {"MODEL", options.name},
-      {"NQ", std::to_string(model.dof())},
+      {"NQ", std::to_string(mimic ? mimic->reduction().dof() : model.dof())},
       {"NB", std::to_string(model.bodies.size())},
-      {"JOINT_NAMES", quoted_list(model.coordinate_names())},
+      {"JOINT_NAMES", quoted_list(coordinate_names)},
       {"BODY_NAMES", quoted_list(body_names)},
       {"NMB", std::to_string(moving.size())},
       {"MOVING_BODIES", moving_list},
@@ -413,7 +418,8 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       {"CONSTRAINT_HOLONOMIC", constraint_holonomic},
       {"GRAVITY", fmt::format("{}, {}, {}", format_double(model.gravity.x()), format_double(model.gravity.y()),
                               format_double(model.gravity.z()))},
-      {"PARAMETERS", options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : ""}};
+      {"PARAMETERS", (mimic ? mimic->table() : "") +
+                         (options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : "")}};
   files.push_back({dir + "model_info.hpp", fill_template(tpl["model_info.hpp.in"], info, "model_info.hpp.in")});
 
   // one header per quantity, holding its functions in spec order
@@ -471,7 +477,9 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   // (the derivative functions' form depends on the derived inverse dynamics: all their templates)
   const std::vector<std::string> template_names{
       "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "function.in", "array_function.in",
-      "struct_function.in", forward_dynamics_template(model), "forward_dynamics_derivatives.in",
+      "struct_function.in",
+      forward_dynamics_template(model.mimics.empty() ? model : MimicSystem::factor_tree_of(model)),
+      "forward_dynamics_derivatives.in",
       "forward_dynamics_derivatives_loop.in", "inverse_dynamics_derivatives_loop.in", "regressor_loop.in"};
   // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
@@ -488,11 +496,12 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   // body kinematics between Newton-Euler, Kane and the kinematics functions
   progress(fmt::format("deriving dynamics of {} ({} dof, {} bodies)", options.name, model.dof(), model.bodies.size()));
   const SymModel sm(model, options.mode);
+  const std::unique_ptr<MimicSystem> mimic = model.mimics.empty() ? nullptr : std::make_unique<MimicSystem>(sm);
   Program program;
   program.set_max_temporaries(options.max_temporaries);
   program.set_interrupt_check(options.interrupted);
   try {
-    return emit_all(model, options, sm, program, tpl, hash, progress, check_interrupt);
+    return emit_all(model, options, sm, mimic.get(), program, tpl, hash, progress, check_interrupt);
   } catch (const ExpressionLimitError& e) {
     throw ModelError(options.model_file_name, 0, "",
                      fmt::format("expression size: {} (--max-temporaries {}); the model is too large to generate",
