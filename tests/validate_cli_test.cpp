@@ -105,8 +105,8 @@ TEST(ValidateCli, HelpAndUsageErrors) {
 
 }  // namespace
 
-// a mimic joint is not applied yet: the run says so on stderr, naming file, line and joint
-TEST(ValidateCli, MimicJointIsReportedNotSilentlyIndependent) {
+// a mimic joint is no coordinate: validate lists the independent ones and the relation, warning about nothing
+TEST(ValidateCli, MimicJointIsListedAsARelationNotACoordinate) {
   const std::filesystem::path dir = mbgen::test::scratch("mimic");
   const std::filesystem::path urdf = dir / "gripper.urdf";
   std::ofstream(urdf) << "<robot name=\"gripper\">\n"
@@ -123,7 +123,7 @@ TEST(ValidateCli, MimicJointIsReportedNotSilentlyIndependent) {
                          "</robot>\n";
   const CliRun r = run_mbgen("validate '" + urdf.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("gripper.urdf:7: joint 'finger_r': <mimic joint=\"finger_l\"> is not applied"), std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("independent coordinate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("coordinates: 1 (and 1 mimic joint)\n  q[0] finger_l\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mimic joints: 1\n  joint 'finger_r' = 1 * 'finger_l' + 0 (mimic)"), std::string::npos) << r.out;
 }

@@ -125,6 +125,9 @@ int run_simulate(const SimulateOptions& o) {
   if (o.method != "complement" && o.method != "augmented")
     throw UsageError(fmt::format("--method '{}': expected 'complement' or 'augmented'", o.method));
   const Model model = load_model(o.model);
+  if (!model.mimics.empty())  // the numeric dynamics here are the full tree's, with every joint free
+    throw ModelError(o.model, 0, "joint '" + model.joints[static_cast<std::size_t>(model.mimics[0].joint)].name + "'",
+                     "simulate does not support mimic joints yet (generate does: the reduced system)");
   ConstraintFile file;
   if (!o.constraints.empty()) file = load_constraints(o.constraints, model);
   Eigen::VectorXd q0 = from_file(file.q0, model), qd0 = from_file(file.qd0, model);

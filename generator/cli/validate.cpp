@@ -1,6 +1,7 @@
 // `mbgen validate MODEL`: load, validate and summarise a model file.
 #include "cli.hpp"
 
+#include "mimic.hpp"
 #include "model_io.hpp"
 
 #include <mbgen/rnea.hpp>
@@ -43,9 +44,24 @@ void print_summary(const Model& m) {
     std::cout << fmt::format("  {:<16} {:<9} {} -> {}\n", j.name, type_name(j.type),
                              m.bodies[static_cast<std::size_t>(j.parent)].name,
                              m.bodies[static_cast<std::size_t>(j.child)].name);
-  std::cout << fmt::format("coordinates: {}\n", m.dof());
-  for (int k = 0; k < m.dof(); ++k)
-    std::cout << fmt::format("  q[{}] {}\n", k, m.coordinate_joint(k).name);
+  if (m.mimics.empty()) {
+    std::cout << fmt::format("coordinates: {}\n", m.dof());
+    for (int k = 0; k < m.dof(); ++k)
+      std::cout << fmt::format("  q[{}] {}\n", k, m.coordinate_joint(k).name);
+  } else {
+    // the independent coordinates: those of generate's functions
+    const MimicReduction r = mimic_reduction(m);
+    std::cout << fmt::format("coordinates: {} (and {} mimic joint{})\n", r.dof(), m.mimics.size(),
+                             m.mimics.size() == 1 ? "" : "s");
+    for (int k = 0; k < r.dof(); ++k)
+      std::cout << fmt::format("  q[{}] {}\n", k, m.coordinate_joint(r.independent[static_cast<std::size_t>(k)]).name);
+    std::cout << fmt::format("mimic joints: {}\n", m.mimics.size());
+    for (const Mimic& mimic : m.mimics) {
+      const auto k = static_cast<std::size_t>(m.joints[static_cast<std::size_t>(mimic.joint)].coordinate);
+      std::cout << fmt::format("  {} (mimic): {} * q[{}] {}\n", mimic_relation(m, mimic), r.factor[k], r.source[k],
+                               plus_offset(r.offset[k]));
+    }
+  }
   std::cout << fmt::format("gravity: [{:.6g}, {:.6g}, {:.6g}] m/s^2\n", m.gravity.x(), m.gravity.y(), m.gravity.z());
   std::cout << fmt::format("total mass: {:.10g} kg\n", m.total_mass());
   const Eigen::Vector3d com = whole_body_com(m, body_poses(m, Eigen::VectorXd::Zero(m.dof())));
