@@ -50,6 +50,22 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_chain24 mbgen_tree28)
 mbgen_add_model(mbgen_floating_base MODEL models/floating_base.urdf NAME floating_base)
 mbgen_add_model(mbgen_free2d_walker MODEL models/free2d_walker.yaml NAME free2d_walker)
 target_link_libraries(mbgen_tests PRIVATE mbgen_floating_base mbgen_free2d_walker)
+# Mimic joints: two models with <mimic> and the same files without it, generated as
+# users get them; mimic_joint_test projects the full ones with the mimic Jacobian.
+foreach(m mimic_chain mimic_chain_full mimic_hand mimic_hand_full)
+  mbgen_add_model(mbgen_${m} MODEL models/${m}.urdf NAME ${m})
+  target_link_libraries(mbgen_tests PRIVATE mbgen_${m})
+endforeach()
+# the same test alone, for a quick run without building the whole suite (not in ctest:
+# mbgen_tests holds it)
+add_executable(mbgen_mimic_tests EXCLUDE_FROM_ALL mimic_joint_test.cpp)
+target_link_libraries(mbgen_mimic_tests PRIVATE mbgen::model mbgen_mimic_chain mbgen_mimic_chain_full mbgen_mimic_hand
+  mbgen_mimic_hand_full GTest::gtest_main mbgen_warnings)
+target_include_directories(mbgen_mimic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(mbgen_mimic_tests PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MBGEN_BINARY_DIR="${PROJECT_BINARY_DIR}" MBGEN_EXE="$<TARGET_FILE:mbgen>"
+  MBGEN_GENERATOR_EXE="$<TARGET_FILE:mbgen_generator>")
+add_dependencies(mbgen_mimic_tests mbgen_generator)
 # Small random 3D trees of random-urdf.py (prismatic and fixed joints, branches, shuffled
 # document order; the command is in each file), one also with symbolic parameters (so
 # that a test can change a body's inertia): generated_derivatives_test and

@@ -1,0 +1,300 @@
+// Mimic joints (URDF <mimic>): the generated functions are those of the reduced system.
+// Each model is checked against the same file without its <mimic> elements (the full
+// model), projected with the mimic Jacobian written out here from the files' numbers:
+// q_full = A q + b, qd_full = A qd, qdd_full = A qdd, and M_r = A^T M A, V_r = A^T V,
+// tau_r = A^T tau, J_r = J A, d tau_r / d q = A^T (d tau / d q_full) A, Y_r = A^T Y.
+// The forward dynamics are solved against the projected full system, and the
+// derivatives also against central differences of the reduced functions.
+#include "mimic_chain.hpp"
+#include "mimic_chain_full.hpp"
+#include "mimic_hand.hpp"
+#include "mimic_hand_full.hpp"
+
+#include "cli_runner.hpp"
+#include "model_io.hpp"
+#include "paths.hpp"
+#include "tolerances.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+
+namespace {
+
+namespace tol = mbgen::tol;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using mbgen::test::kTestModelsDir;
+
+// entry-wise error relative to the reference's largest entry (at least 1)
+double relative(const MatrixXd& a, const MatrixXd& b) {
+  EXPECT_EQ(a.rows(), b.rows());
+  EXPECT_EQ(a.cols(), b.cols());
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return 1.0;
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+// the largest error seen per quantity, printed at the end of each test
+class Errors {
+ public:
+  void check(const std::string& what, const MatrixXd& got, const MatrixXd& want, double tolerance) {
+    const double e = relative(got, want);
+    EXPECT_LT(e, tolerance) << what << "\ngot\n" << got << "\nwant\n" << want;
+    double& worst = worst_[what];
+    worst = std::max(worst, e);
+  }
+  ~Errors() {
+    for (const auto& [what, e] : worst_) std::printf("  max relative error %-28s %.2e\n", what.c_str(), e);
+  }
+
+ private:
+  std::map<std::string, double> worst_;
+};
+
+// Every emitted function of a model, as a static member of one struct (so that one
+// check serves both models).
+#define MBGEN_MIMIC_FUNCTIONS(ns)                                                                     \
+  struct ns##_functions {                                                                            \
+    static constexpr int kDof = mbgen::models::ns::kDof;                                             \
+    static constexpr int kBodies = mbgen::models::ns::kBodies;                                       \
+    MBGEN_FORWARD(ns, mass_matrix) MBGEN_FORWARD(ns, coriolis) MBGEN_FORWARD(ns, gravity)            \
+    MBGEN_FORWARD(ns, inverse_dynamics) MBGEN_FORWARD(ns, bias) MBGEN_FORWARD(ns, forward_dynamics)  \
+    MBGEN_FORWARD(ns, kane_a) MBGEN_FORWARD(ns, kane_b) MBGEN_FORWARD(ns, kane_c)                    \
+    MBGEN_FORWARD(ns, kane_f) MBGEN_FORWARD(ns, body_poses) MBGEN_FORWARD(ns, com_positions)         \
+    MBGEN_FORWARD(ns, angular_velocities) MBGEN_FORWARD(ns, com_velocities)                          \
+    MBGEN_FORWARD(ns, angular_accelerations) MBGEN_FORWARD(ns, com_accelerations)                    \
+    MBGEN_FORWARD(ns, com_jacobians) MBGEN_FORWARD(ns, angular_jacobians)                            \
+    MBGEN_FORWARD(ns, inverse_dynamics_directional) MBGEN_FORWARD(ns, inverse_dynamics_from_parameters) \
+    MBGEN_FORWARD(ns, inverse_dynamics_derivatives) MBGEN_FORWARD(ns, forward_dynamics_derivatives) \
+    MBGEN_FORWARD(ns, regressor) MBGEN_FORWARD(ns, inertial_parameters)                              \
+  };
+#define MBGEN_FORWARD(ns, f)                                 \
+  template <class... Args>                                   \
+  static auto f(const Args&... args) {                       \
+    return mbgen::models::ns::f(args...);                    \
+  }
+MBGEN_MIMIC_FUNCTIONS(mimic_chain)
+MBGEN_MIMIC_FUNCTIONS(mimic_chain_full)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_full)
+#undef MBGEN_FORWARD
+#undef MBGEN_MIMIC_FUNCTIONS
+
+// q_full = A q + b
+struct MimicMap {
+  MatrixXd a;
+  VectorXd b;
+};
+
+// mimic_chain.urdf: coordinates a, d of the joints a, b, c, d;
+// b = 2 a + 0.1 and c = -0.5 b + 0.08 = -a + (-0.5 * 0.1 + 0.08)
+MimicMap chain_map() {
+  MimicMap m{MatrixXd::Zero(4, 2), VectorXd::Zero(4)};
+  m.a(0, 0) = 1.0;
+  m.a(1, 0) = 2.0;
+  m.b(1) = 0.1;
+  m.a(2, 0) = -0.5 * 2.0;
+  m.b(2) = -0.5 * 0.1 + 0.08;
+  m.a(3, 1) = 1.0;
+  return m;
+}
+
+// mimic_hand.urdf: coordinates shoulder, wrist, finger_l of the joints shoulder, wrist,
+// finger_l, finger_r, thumb; finger_r = finger_l, thumb = 3 finger_l - 0.2
+MimicMap hand_map() {
+  MimicMap m{MatrixXd::Zero(5, 3), VectorXd::Zero(5)};
+  m.a(0, 0) = 1.0;
+  m.a(1, 1) = 1.0;
+  m.a(2, 2) = 1.0;
+  m.a(3, 2) = 1.0;
+  m.a(4, 2) = 3.0;
+  m.b(4) = -0.2;
+  return m;
+}
+
+VectorXd random_vector(std::mt19937& rng, int n, double range) {
+  std::uniform_real_distribution<double> u(-range, range);
+  VectorXd v(n);
+  for (int k = 0; k < n; ++k) v[k] = u(rng);
+  return v;
+}
+
+// central difference of f (a vector function of one vector) along every coordinate of x
+template <class F>
+MatrixXd central_difference(const F& f, const VectorXd& x) {
+  const double h = tol::kFdStep;
+  const VectorXd f0 = f(x);
+  MatrixXd d(f0.size(), x.size());
+  for (int j = 0; j < x.size(); ++j) {
+    VectorXd up = x, down = x;
+    up[j] += h;
+    down[j] -= h;
+    d.col(j) = (f(up) - f(down)) / (2.0 * h);
+  }
+  return d;
+}
+
+template <class R, class F>
+void check_reduced_system(const MimicMap& map, unsigned seed) {
+  static_assert(R::kBodies == F::kBodies, "the two files have the same links");
+  const MatrixXd& a = map.a;
+  const MatrixXd at = a.transpose();
+  ASSERT_EQ(a.rows(), F::kDof);
+  ASSERT_EQ(a.cols(), R::kDof);
+  Errors errors;
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorXd q = random_vector(rng, R::kDof, 1.5), qd = random_vector(rng, R::kDof, 1.0),
+                   qdd = random_vector(rng, R::kDof, 1.0), tau = random_vector(rng, R::kDof, 2.0),
+                   dq = random_vector(rng, R::kDof, 1.0), dqd = random_vector(rng, R::kDof, 1.0);
+    const VectorXd qf = a * q + map.b, qdf = a * qd, qddf = a * qdd;
+
+    // dynamics
+    const MatrixXd m = at * MatrixXd(F::mass_matrix(qf)) * a;
+    errors.check("mass_matrix", R::mass_matrix(q), m, tol::kExact);
+    errors.check("coriolis", R::coriolis(q, qd), at * VectorXd(F::coriolis(qf, qdf)), tol::kExact);
+    errors.check("gravity", R::gravity(q), at * VectorXd(F::gravity(qf)), tol::kExact);
+    errors.check("bias", R::bias(q, qd), at * VectorXd(F::bias(qf, qdf)), tol::kExact);
+    errors.check("inverse_dynamics", R::inverse_dynamics(q, qd, qdd),
+                 at * VectorXd(F::inverse_dynamics(qf, qdf, qddf)), tol::kExact);
+    // forward dynamics: the projected full system M_r qdd = tau - A^T (V + G), solved here
+    const VectorXd h = at * VectorXd(F::bias(qf, qdf));
+    const VectorXd fd = m.ldlt().solve(tau - h);
+    errors.check("forward_dynamics", R::forward_dynamics(q, qd, tau), fd, tol::kForwardDynamics);
+    // Kane's matrices
+    errors.check("kane_a", R::kane_a(q), at * MatrixXd(F::kane_a(qf)) * a, tol::kExact);
+    errors.check("kane_b", R::kane_b(q, qd), at * MatrixXd(F::kane_b(qf, qdf)) * a, tol::kExact);
+    errors.check("kane_c", R::kane_c(q, qd), at * MatrixXd(F::kane_c(qf, qdf)) * a, tol::kExact);
+    errors.check("kane_f", R::kane_f(q), at * VectorXd(F::kane_f(qf)), tol::kExact);
+
+    // kinematics: the same bodies at the full state; Jacobians J A
+    const auto poses = R::body_poses(q);
+    const auto poses_f = F::body_poses(qf);
+    const auto x = R::com_positions(q), x_f = F::com_positions(qf);
+    const auto w = R::angular_velocities(q, qd), w_f = F::angular_velocities(qf, qdf);
+    const auto v = R::com_velocities(q, qd), v_f = F::com_velocities(qf, qdf);
+    const auto al = R::angular_accelerations(q, qd, qdd), al_f = F::angular_accelerations(qf, qdf, qddf);
+    const auto ac = R::com_accelerations(q, qd, qdd), ac_f = F::com_accelerations(qf, qdf, qddf);
+    const auto j = R::com_jacobians(q), j_f = F::com_jacobians(qf);
+    const auto jw = R::angular_jacobians(q), jw_f = F::angular_jacobians(qf);
+    for (int b = 0; b < R::kBodies; ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      errors.check("body_poses", poses[ub], poses_f[ub], tol::kExact);
+      errors.check("com_positions", x[ub], x_f[ub], tol::kExact);
+      errors.check("angular_velocities", w[ub], w_f[ub], tol::kExact);
+      errors.check("com_velocities", v[ub], v_f[ub], tol::kExact);
+      errors.check("angular_accelerations", al[ub], al_f[ub], tol::kExact);
+      errors.check("com_accelerations", ac[ub], ac_f[ub], tol::kExact);
+      errors.check("com_jacobians", j[ub], MatrixXd(j_f[ub]) * a, tol::kExact);
+      errors.check("angular_jacobians", jw[ub], MatrixXd(jw_f[ub]) * a, tol::kExact);
+      errors.check("com_velocities = J qd", v[ub], MatrixXd(j[ub]) * qd, tol::kExact);
+    }
+
+    // derivatives of the inverse dynamics: projected, and central differences
+    const auto idd = R::inverse_dynamics_derivatives(q, qd, qdd);
+    const auto idd_f = F::inverse_dynamics_derivatives(qf, qdf, qddf);
+    errors.check("dtau_dq", idd.dtau_dq, at * MatrixXd(idd_f.dtau_dq) * a, tol::kExact);
+    errors.check("dtau_dqd", idd.dtau_dqd, at * MatrixXd(idd_f.dtau_dqd) * a, tol::kExact);
+    const auto id_of_q = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(y, qd, qdd)); };
+    const auto id_of_qd = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(q, y, qdd)); };
+    errors.check("dtau_dq (differences)", idd.dtau_dq, central_difference(id_of_q, q), tol::kFirstDerivativeFd);
+    errors.check("dtau_dqd (differences)", idd.dtau_dqd, central_difference(id_of_qd, qd), tol::kFirstDerivativeFd);
+    errors.check("inverse_dynamics_directional", R::inverse_dynamics_directional(q, qd, qdd, dq, dqd),
+                 at * VectorXd(F::inverse_dynamics_directional(qf, qdf, qddf, VectorXd(a * dq), VectorXd(a * dqd))),
+                 tol::kExact);
+    // the forward dynamics' derivatives: -M_r^-1 (A^T d tau / d x A) at qdd = FD, M_r^-1
+    const auto fdd = R::forward_dynamics_derivatives(q, qd, tau);
+    const auto idd_fd = F::inverse_dynamics_derivatives(qf, qdf, VectorXd(a * fd));
+    const MatrixXd m_inv = m.inverse();
+    errors.check("fdd.qdd", fdd.qdd, fd, tol::kForwardDynamics);
+    errors.check("dqdd_dtau", fdd.dqdd_dtau, m_inv, tol::kForwardDynamics);
+    errors.check("dqdd_dq", fdd.dqdd_dq, -m_inv * at * MatrixXd(idd_fd.dtau_dq) * a, tol::kForwardDynamics);
+    errors.check("dqdd_dqd", fdd.dqdd_dqd, -m_inv * at * MatrixXd(idd_fd.dtau_dqd) * a, tol::kForwardDynamics);
+    const auto fd_of_q = [&](const VectorXd& y) { return VectorXd(R::forward_dynamics(y, qd, tau)); };
+    errors.check("dqdd_dq (differences)", fdd.dqdd_dq, central_difference(fd_of_q, q), tol::kFirstDerivativeFd);
+
+    // regressor: A^T Y, the same parameters, Y pi = tau
+    const MatrixXd y = R::regressor(q, qd, qdd);
+    errors.check("regressor", y, at * MatrixXd(F::regressor(qf, qdf, qddf)), tol::kExact);
+    const VectorXd pi = R::inertial_parameters();
+    errors.check("inertial_parameters", pi, VectorXd(F::inertial_parameters()), tol::kExact);
+    errors.check("regressor * pi", y * pi, R::inverse_dynamics(q, qd, qdd), tol::kExact);
+    errors.check("inverse_dynamics_from_parameters", R::inverse_dynamics_from_parameters(q, qd, qdd, pi),
+                 R::inverse_dynamics(q, qd, qdd), tol::kExact);
+  }
+}
+
+TEST(MimicJoint, ChainOfMimicsIsTheProjectedFullChain) {
+  check_reduced_system<mimic_chain_functions, mimic_chain_full_functions>(chain_map(), 11);
+}
+
+TEST(MimicJoint, CrossBranchMimicsAreTheProjectedFullHand) {
+  check_reduced_system<mimic_hand_functions, mimic_hand_full_functions>(hand_map(), 12);
+}
+
+TEST(MimicJoint, HeaderListsIndependentCoordinatesAndRelations) {
+  namespace chain = mbgen::models::mimic_chain;
+  namespace hand = mbgen::models::mimic_hand;
+  static_assert(chain::kDof == 2 && mbgen::models::mimic_chain_full::kDof == 4);
+  static_assert(hand::kDof == 3 && mbgen::models::mimic_hand_full::kDof == 5);
+  EXPECT_EQ(std::string(chain::kJointNames[0]), "a");
+  EXPECT_EQ(std::string(chain::kJointNames[1]), "d");
+  EXPECT_EQ(std::string(hand::kJointNames[2]), "finger_l");
+  ASSERT_EQ(chain::kMimicCount, 2);
+  // c: the composed relation to q[0]
+  EXPECT_EQ(std::string(chain::kMimics[1].name), "c");
+  EXPECT_EQ(chain::kMimics[1].coordinate, 0);
+  EXPECT_EQ(chain::kMimics[1].multiplier, -0.5 * 2.0);
+  EXPECT_NEAR(chain::kMimics[1].offset, -0.5 * 0.1 + 0.08, tol::kDoubleRounding);
+  ASSERT_EQ(hand::kMimicCount, 2);
+  EXPECT_EQ(std::string(hand::kMimics[1].name), "thumb");
+  EXPECT_EQ(hand::kMimics[1].coordinate, 2);
+  EXPECT_EQ(hand::kMimics[1].multiplier, 3.0);
+  EXPECT_EQ(hand::kMimics[1].offset, -0.2);
+}
+
+TEST(MimicJoint, ModelKeepsEveryJointAndTheRelations) {
+  const mbgen::Model m = mbgen::load_model((kTestModelsDir / "mimic_chain.urdf").string());
+  EXPECT_EQ(m.dof(), 4);  // the full set; generate reduces
+  ASSERT_EQ(m.mimics.size(), 2u);
+  EXPECT_EQ(m.joints[static_cast<std::size_t>(m.mimics[1].joint)].name, "c");
+  EXPECT_EQ(m.joints[static_cast<std::size_t>(m.mimics[1].mimicked)].name, "b");
+  EXPECT_EQ(m.mimics[1].multiplier, -0.5);
+  EXPECT_EQ(m.mimics[1].offset, 0.08);
+}
+
+TEST(MimicJoint, ValidatePrintsTheRelations) {
+  const auto dir = mbgen::test::scratch("mimic_validate");
+  const auto r = mbgen::test::run_generator(dir, "validate '" + (kTestModelsDir / "mimic_chain.urdf").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("coordinates: 2 (and 2 mimic joints)\n  q[0] a\n  q[1] d\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  joint 'b' = 2 * 'a' + 0.1 (mimic): 2 * q[0] + 0.1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  joint 'c' = -0.5 * 'b' + 0.08 (mimic): -1 * q[0] + 0.03"), std::string::npos) << r.out;
+}
+
+TEST(MimicJoint, BadMimicsFailWithFileLineAndJointAndWriteNothing) {
+  const struct {
+    const char* file;
+    const char* where;
+  } cases[] = {{"mimic_cycle.urdf", "mimic_cycle.urdf:14: joint 'j2': a cycle of mimic joints"},
+               {"mimic_unknown.urdf", "mimic_unknown.urdf:14: joint 'j2': <mimic joint=\"j9\">"},
+               {"mimic_of_fixed.urdf", "mimic_of_fixed.urdf:17: joint 'j3': <mimic joint=\"j2\">: a fixed joint"}};
+  for (const auto& c : cases) {
+    const auto dir = mbgen::test::scratch("mimic_bad");
+    const std::string path = (kTestModelsDir / "bad" / c.file).string();
+    const auto r = mbgen::test::run_generator(dir, "generate '" + path + "' --out '" + (dir / "gen").string() + "'");
+    EXPECT_GE(r.code, 1) << c.file;
+    EXPECT_LE(r.code, 127) << c.file;
+    EXPECT_NE(r.err.find(c.where), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "gen" / "mimic_cycle.hpp")) << c.file;
+    EXPECT_TRUE(!std::filesystem::exists(dir / "gen") || std::filesystem::is_empty(dir / "gen")) << c.file;
+  }
+}
+
+}  // namespace
