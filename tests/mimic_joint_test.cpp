@@ -6,9 +6,15 @@
 // The forward dynamics are solved against the projected full system, and the
 // derivatives also against central differences of the reduced functions.
 #include "mimic_chain.hpp"
+#include "mimic_chain24.hpp"
+#include "mimic_chain24_full.hpp"
 #include "mimic_chain_full.hpp"
 #include "mimic_hand.hpp"
+#include "mimic_hand_constrained.hpp"
 #include "mimic_hand_full.hpp"
+#include "mimic_hand_full_constrained.hpp"
+#include "mimic_hand_loop.hpp"
+#include "mimic_hand_sym.hpp"
 
 #include "cli_runner.hpp"
 #include "model_io.hpp"
@@ -58,31 +64,40 @@ class Errors {
 };
 
 // Every emitted function of a model, as a static member of one struct (so that one
-// check serves both models).
-#define MBGEN_MIMIC_FUNCTIONS(ns)                                                                     \
-  struct ns##_functions {                                                                            \
-    static constexpr int kDof = mbgen::models::ns::kDof;                                             \
-    static constexpr int kBodies = mbgen::models::ns::kBodies;                                       \
-    MBGEN_FORWARD(ns, mass_matrix) MBGEN_FORWARD(ns, coriolis) MBGEN_FORWARD(ns, gravity)            \
-    MBGEN_FORWARD(ns, inverse_dynamics) MBGEN_FORWARD(ns, bias) MBGEN_FORWARD(ns, forward_dynamics)  \
-    MBGEN_FORWARD(ns, kane_a) MBGEN_FORWARD(ns, kane_b) MBGEN_FORWARD(ns, kane_c)                    \
-    MBGEN_FORWARD(ns, kane_f) MBGEN_FORWARD(ns, body_poses) MBGEN_FORWARD(ns, com_positions)         \
-    MBGEN_FORWARD(ns, angular_velocities) MBGEN_FORWARD(ns, com_velocities)                          \
-    MBGEN_FORWARD(ns, angular_accelerations) MBGEN_FORWARD(ns, com_accelerations)                    \
-    MBGEN_FORWARD(ns, com_jacobians) MBGEN_FORWARD(ns, angular_jacobians)                            \
-    MBGEN_FORWARD(ns, inverse_dynamics_directional) MBGEN_FORWARD(ns, inverse_dynamics_from_parameters) \
-    MBGEN_FORWARD(ns, inverse_dynamics_derivatives) MBGEN_FORWARD(ns, forward_dynamics_derivatives) \
-    MBGEN_FORWARD(ns, regressor) MBGEN_FORWARD(ns, inertial_parameters)                              \
+// check serves every model); FWD forwards a call, with the header's own parameters
+// last for a symbolic one.
+#define MBGEN_MIMIC_FUNCTIONS(ns, FWD)                                                     \
+  struct ns##_functions {                                                                 \
+    static constexpr int kDof = mbgen::models::ns::kDof;                                  \
+    static constexpr int kBodies = mbgen::models::ns::kBodies;                            \
+    FWD(ns, mass_matrix) FWD(ns, coriolis) FWD(ns, gravity) FWD(ns, inverse_dynamics)     \
+    FWD(ns, bias) FWD(ns, forward_dynamics) FWD(ns, kane_a) FWD(ns, kane_b)               \
+    FWD(ns, kane_c) FWD(ns, kane_f) FWD(ns, body_poses) FWD(ns, com_positions)            \
+    FWD(ns, angular_velocities) FWD(ns, com_velocities) FWD(ns, angular_accelerations)    \
+    FWD(ns, com_accelerations) FWD(ns, com_jacobians) FWD(ns, angular_jacobians)          \
+    FWD(ns, inverse_dynamics_directional) FWD(ns, inverse_dynamics_from_parameters)       \
+    FWD(ns, inverse_dynamics_derivatives) FWD(ns, forward_dynamics_derivatives)           \
+    FWD(ns, regressor) FWD(ns, inertial_parameters)                                       \
   };
 #define MBGEN_FORWARD(ns, f)                                 \
   template <class... Args>                                   \
   static auto f(const Args&... args) {                       \
     return mbgen::models::ns::f(args...);                    \
   }
-MBGEN_MIMIC_FUNCTIONS(mimic_chain)
-MBGEN_MIMIC_FUNCTIONS(mimic_chain_full)
-MBGEN_MIMIC_FUNCTIONS(mimic_hand)
-MBGEN_MIMIC_FUNCTIONS(mimic_hand_full)
+#define MBGEN_FORWARD_WITH_PARAMETERS(ns, f)                                      \
+  template <class... Args>                                                        \
+  static auto f(const Args&... args) {                                            \
+    return mbgen::models::ns::f(args..., mbgen::models::ns::default_parameters()); \
+  }
+MBGEN_MIMIC_FUNCTIONS(mimic_chain, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_chain_full, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_full, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_sym, MBGEN_FORWARD_WITH_PARAMETERS)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_loop, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_chain24, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_chain24_full, MBGEN_FORWARD)
+#undef MBGEN_FORWARD_WITH_PARAMETERS
 #undef MBGEN_FORWARD
 #undef MBGEN_MIMIC_FUNCTIONS
 
@@ -118,6 +133,18 @@ MimicMap hand_map() {
   return m;
 }
 
+// mimic_chain24.urdf: coordinates j1 .. j22 (but j5) and finger_l of the joints j1 .. j22,
+// finger_l, finger_r; j5 = -j4 + 0.3, finger_r = finger_l
+MimicMap chain24_map() {
+  MimicMap m{MatrixXd::Zero(24, 22), VectorXd::Zero(24)};
+  for (int k = 0; k < 4; ++k) m.a(k, k) = 1.0;
+  m.a(4, 3) = -1.0;
+  m.b(4) = 0.3;
+  for (int k = 5; k < 23; ++k) m.a(k, k - 1) = 1.0;  // j6 .. j22, finger_l
+  m.a(23, 21) = 1.0;
+  return m;
+}
+
 VectorXd random_vector(std::mt19937& rng, int n, double range) {
   std::uniform_real_distribution<double> u(-range, range);
   VectorXd v(n);
@@ -140,8 +167,10 @@ MatrixXd central_difference(const F& f, const VectorXd& x) {
   return d;
 }
 
+// M, V, G, tau, forward dynamics and the derivatives of both; with `all`, also Kane's
+// matrices, the kinematics and the regressor
 template <class R, class F>
-void check_reduced_system(const MimicMap& map, unsigned seed) {
+void check_reduced_system(const MimicMap& map, unsigned seed, bool all = true) {
   static_assert(R::kBodies == F::kBodies, "the two files have the same links");
   const MatrixXd& a = map.a;
   const MatrixXd at = a.transpose();
@@ -167,6 +196,27 @@ void check_reduced_system(const MimicMap& map, unsigned seed) {
     const VectorXd h = at * VectorXd(F::bias(qf, qdf));
     const VectorXd fd = m.ldlt().solve(tau - h);
     errors.check("forward_dynamics", R::forward_dynamics(q, qd, tau), fd, tol::kForwardDynamics);
+    // the derivatives of the inverse dynamics: projected, and central differences
+    const auto idd = R::inverse_dynamics_derivatives(q, qd, qdd);
+    const auto idd_f = F::inverse_dynamics_derivatives(qf, qdf, qddf);
+    errors.check("dtau_dq", idd.dtau_dq, at * MatrixXd(idd_f.dtau_dq) * a, tol::kExact);
+    errors.check("dtau_dqd", idd.dtau_dqd, at * MatrixXd(idd_f.dtau_dqd) * a, tol::kExact);
+    const auto id_of_q = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(y, qd, qdd)); };
+    const auto id_of_qd = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(q, y, qdd)); };
+    errors.check("dtau_dq (differences)", idd.dtau_dq, central_difference(id_of_q, q), tol::kFirstDerivativeFd);
+    errors.check("dtau_dqd (differences)", idd.dtau_dqd, central_difference(id_of_qd, qd), tol::kFirstDerivativeFd);
+    // the forward dynamics' derivatives: -M_r^-1 (A^T d tau / d x A) at qdd = FD, M_r^-1
+    const auto fdd = R::forward_dynamics_derivatives(q, qd, tau);
+    const auto idd_fd = F::inverse_dynamics_derivatives(qf, qdf, VectorXd(a * fd));
+    const MatrixXd m_inv = m.inverse();
+    errors.check("fdd.qdd", fdd.qdd, fd, tol::kForwardDynamics);
+    errors.check("dqdd_dtau", fdd.dqdd_dtau, m_inv, tol::kForwardDynamics);
+    errors.check("dqdd_dq", fdd.dqdd_dq, -m_inv * at * MatrixXd(idd_fd.dtau_dq) * a, tol::kForwardDynamics);
+    errors.check("dqdd_dqd", fdd.dqdd_dqd, -m_inv * at * MatrixXd(idd_fd.dtau_dqd) * a, tol::kForwardDynamics);
+    const auto fd_of_q = [&](const VectorXd& y) { return VectorXd(R::forward_dynamics(y, qd, tau)); };
+    errors.check("dqdd_dq (differences)", fdd.dqdd_dq, central_difference(fd_of_q, q), tol::kFirstDerivativeFd);
+    if (!all) continue;
+
     // Kane's matrices
     errors.check("kane_a", R::kane_a(q), at * MatrixXd(F::kane_a(qf)) * a, tol::kExact);
     errors.check("kane_b", R::kane_b(q, qd), at * MatrixXd(F::kane_b(qf, qdf)) * a, tol::kExact);
@@ -196,28 +246,10 @@ void check_reduced_system(const MimicMap& map, unsigned seed) {
       errors.check("com_velocities = J qd", v[ub], MatrixXd(j[ub]) * qd, tol::kExact);
     }
 
-    // derivatives of the inverse dynamics: projected, and central differences
-    const auto idd = R::inverse_dynamics_derivatives(q, qd, qdd);
-    const auto idd_f = F::inverse_dynamics_derivatives(qf, qdf, qddf);
-    errors.check("dtau_dq", idd.dtau_dq, at * MatrixXd(idd_f.dtau_dq) * a, tol::kExact);
-    errors.check("dtau_dqd", idd.dtau_dqd, at * MatrixXd(idd_f.dtau_dqd) * a, tol::kExact);
-    const auto id_of_q = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(y, qd, qdd)); };
-    const auto id_of_qd = [&](const VectorXd& y) { return VectorXd(R::inverse_dynamics(q, y, qdd)); };
-    errors.check("dtau_dq (differences)", idd.dtau_dq, central_difference(id_of_q, q), tol::kFirstDerivativeFd);
-    errors.check("dtau_dqd (differences)", idd.dtau_dqd, central_difference(id_of_qd, qd), tol::kFirstDerivativeFd);
+    // the directional derivative
     errors.check("inverse_dynamics_directional", R::inverse_dynamics_directional(q, qd, qdd, dq, dqd),
                  at * VectorXd(F::inverse_dynamics_directional(qf, qdf, qddf, VectorXd(a * dq), VectorXd(a * dqd))),
                  tol::kExact);
-    // the forward dynamics' derivatives: -M_r^-1 (A^T d tau / d x A) at qdd = FD, M_r^-1
-    const auto fdd = R::forward_dynamics_derivatives(q, qd, tau);
-    const auto idd_fd = F::inverse_dynamics_derivatives(qf, qdf, VectorXd(a * fd));
-    const MatrixXd m_inv = m.inverse();
-    errors.check("fdd.qdd", fdd.qdd, fd, tol::kForwardDynamics);
-    errors.check("dqdd_dtau", fdd.dqdd_dtau, m_inv, tol::kForwardDynamics);
-    errors.check("dqdd_dq", fdd.dqdd_dq, -m_inv * at * MatrixXd(idd_fd.dtau_dq) * a, tol::kForwardDynamics);
-    errors.check("dqdd_dqd", fdd.dqdd_dqd, -m_inv * at * MatrixXd(idd_fd.dtau_dqd) * a, tol::kForwardDynamics);
-    const auto fd_of_q = [&](const VectorXd& y) { return VectorXd(R::forward_dynamics(y, qd, tau)); };
-    errors.check("dqdd_dq (differences)", fdd.dqdd_dq, central_difference(fd_of_q, q), tol::kFirstDerivativeFd);
 
     // regressor: A^T Y, the same parameters, Y pi = tau
     const MatrixXd y = R::regressor(q, qd, qdd);
@@ -236,6 +268,42 @@ TEST(MimicJoint, ChainOfMimicsIsTheProjectedFullChain) {
 
 TEST(MimicJoint, CrossBranchMimicsAreTheProjectedFullHand) {
   check_reduced_system<mimic_hand_functions, mimic_hand_full_functions>(hand_map(), 12);
+}
+
+// with the parameters read at run time, and with the derivative functions as loops
+// (inverse_dynamics_directional per column, inverse_dynamics_from_parameters per parameter)
+TEST(MimicJoint, SymbolicParametersGiveTheSameReducedSystem) {
+  check_reduced_system<mimic_hand_sym_functions, mimic_hand_full_functions>(hand_map(), 13);
+}
+
+TEST(MimicJoint, DerivativesAsLoopsGiveTheSameReducedSystem) {
+  check_reduced_system<mimic_hand_loop_functions, mimic_hand_full_functions>(hand_map(), 14);
+}
+
+// 22 coordinates: forward dynamics and its derivatives as loops over the dense factor
+TEST(MimicJoint, LargeModelGivesTheReducedSystemAsLoops) {
+  check_reduced_system<mimic_chain24_functions, mimic_chain24_full_functions>(chain24_map(), 15, false);
+}
+
+// constraint rows, some on the mimic joints: Phi(A q + b, t), B A, Bdot qd at qd_full = A qd
+TEST(MimicJoint, ConstraintTermsAreTheFullModelsProjected) {
+  namespace r = mbgen::models::mimic_hand_constrained;
+  namespace f = mbgen::models::mimic_hand_full_constrained;
+  static_assert(r::kConstraints == f::kConstraints && r::kDof == 3);
+  const MimicMap map = hand_map();
+  Errors errors;
+  std::mt19937 rng(16);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorXd q = random_vector(rng, r::kDof, 1.5), qd = random_vector(rng, r::kDof, 1.0);
+    const double t = 0.3 * trial;
+    const VectorXd qf = map.a * q + map.b, qdf = map.a * qd;
+    errors.check("constraint_phi", r::constraint_phi(q, t), f::constraint_phi(qf, t), tol::kExact);
+    errors.check("constraint_jacobian", r::constraint_jacobian(q), MatrixXd(f::constraint_jacobian(qf)) * map.a,
+                 tol::kExact);
+    errors.check("constraint_bias", r::constraint_bias(q, qd), f::constraint_bias(qf, qdf), tol::kExact);
+    errors.check("constraint_phi_t", r::constraint_phi_t(t), f::constraint_phi_t(t), tol::kExact);
+    errors.check("constraint_phi_tt", r::constraint_phi_tt(t), f::constraint_phi_tt(t), tol::kExact);
+  }
 }
 
 TEST(MimicJoint, HeaderListsIndependentCoordinatesAndRelations) {
