@@ -224,15 +224,23 @@ void check_reduced_system(const MimicMap& map, unsigned seed, bool all = true) {
     errors.check("kane_f", R::kane_f(q), at * VectorXd(F::kane_f(qf)), tol::kExact);
 
     // kinematics: the same bodies at the full state; Jacobians J A
+    // (one declaration each: the reduced and full results are of different types)
     const auto poses = R::body_poses(q);
     const auto poses_f = F::body_poses(qf);
-    const auto x = R::com_positions(q), x_f = F::com_positions(qf);
-    const auto w = R::angular_velocities(q, qd), w_f = F::angular_velocities(qf, qdf);
-    const auto v = R::com_velocities(q, qd), v_f = F::com_velocities(qf, qdf);
-    const auto al = R::angular_accelerations(q, qd, qdd), al_f = F::angular_accelerations(qf, qdf, qddf);
-    const auto ac = R::com_accelerations(q, qd, qdd), ac_f = F::com_accelerations(qf, qdf, qddf);
-    const auto j = R::com_jacobians(q), j_f = F::com_jacobians(qf);
-    const auto jw = R::angular_jacobians(q), jw_f = F::angular_jacobians(qf);
+    const auto x = R::com_positions(q);
+    const auto x_f = F::com_positions(qf);
+    const auto w = R::angular_velocities(q, qd);
+    const auto w_f = F::angular_velocities(qf, qdf);
+    const auto v = R::com_velocities(q, qd);
+    const auto v_f = F::com_velocities(qf, qdf);
+    const auto al = R::angular_accelerations(q, qd, qdd);
+    const auto al_f = F::angular_accelerations(qf, qdf, qddf);
+    const auto ac = R::com_accelerations(q, qd, qdd);
+    const auto ac_f = F::com_accelerations(qf, qdf, qddf);
+    const auto j = R::com_jacobians(q);
+    const auto j_f = F::com_jacobians(qf);
+    const auto jw = R::angular_jacobians(q);
+    const auto jw_f = F::angular_jacobians(qf);
     for (int b = 0; b < R::kBodies; ++b) {
       const auto ub = static_cast<std::size_t>(b);
       errors.check("body_poses", poses[ub], poses_f[ub], tol::kExact);
