@@ -214,6 +214,18 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
       const auto found = directions.try_emplace(name, name).first;
       replace[entry.second] = exact(map_.factor[uk]) * found->second;
     }
+  // sin and cos of every revolute joint's angle keep names (s3, c3 for the reduced q[3]; sm5,
+  // cm5 for a mimic's full coordinate 5), so that detail::sincos still computes them together:
+  // the substitution below binds its sin(A q + b) to these temporaries
+  for (const Joint& joint : full.model().joints) {
+    if (joint.type != JointType::kRevolute) continue;
+    const auto k = static_cast<std::size_t>(joint.coordinate);
+    const int r = map_.source[k];
+    const bool independent = map_.independent[static_cast<std::size_t>(r)] == static_cast<int>(k);
+    const std::string suffix = independent ? std::to_string(r) : "m" + std::to_string(k);
+    program.let_named("s" + suffix, GiNaC::sin(replace[full.q[k]]));
+    program.let_named("c" + suffix, GiNaC::cos(replace[full.q[k]]));
+  }
   all = substitute(program, all, replace);
 
   // back into the specs, projected
