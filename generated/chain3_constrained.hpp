@@ -27,7 +27,7 @@
 //   inertial_parameters: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 //   constraint_phi: 11 add, 15 mul, 0 div, 6 trig, 0 sqrt
 //   constraint_jacobian: 12 add, 16 mul, 0 div, 6 trig, 0 sqrt
-//   constraint_bias: 18 add, 27 mul, 0 div, 6 trig, 0 sqrt
+//   constraint_bias: 18 add, 28 mul, 0 div, 6 trig, 0 sqrt
 //   constraint_phi_t: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 //   constraint_phi_tt: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 // The one header to include: closed-form dynamics of model `chain3_constrained`. The functions

@@ -3,7 +3,7 @@
 // Operation counts:
 //   constraint_phi: 11 add, 15 mul, 0 div, 6 trig, 0 sqrt
 //   constraint_jacobian: 12 add, 16 mul, 0 div, 6 trig, 0 sqrt
-//   constraint_bias: 18 add, 27 mul, 0 div, 6 trig, 0 sqrt
+//   constraint_bias: 18 add, 28 mul, 0 div, 6 trig, 0 sqrt
 //   constraint_phi_t: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 //   constraint_phi_tt: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 #pragma once
@@ -131,7 +131,7 @@ Eigen::Matrix<typename DerivedQ::Scalar, kConstraints, kDof> constraint_jacobian
 /// \param qd: joint velocities, kDof
 /// \return Bdot qd, kConstraints (m/s^2 or rad/s^2)
 /// \pre Inputs are finite. Nothing is checked here (no exceptions, no heap, no I/O).
-/// Operations: 18 add, 27 mul, 0 div, 6 trig, 0 sqrt.
+/// Operations: 18 add, 28 mul, 0 div, 6 trig, 0 sqrt.
 template <class DerivedQ, class DerivedQd>
 Eigen::Matrix<typename DerivedQ::Scalar, kConstraints, 1> constraint_bias(const Eigen::MatrixBase<DerivedQ>& q, const Eigen::MatrixBase<DerivedQd>& qd) {
   using S = typename DerivedQ::Scalar;
@@ -163,18 +163,17 @@ Eigen::Matrix<typename DerivedQ::Scalar, kConstraints, 1> constraint_bias(const 
   const S t8 = t4 * t1;
   const S t9 = t4 * t0;
   const S t10 = -S(0.4) * t6 + S(0.5) * t8;
-  const S t11 = S(0.4) * t7;
-  const S t12 = t11 + S(0.5) * t9;
-  const S t13 = t10 + S(0.1) * t5 * t3;
-  const S t14 = t12 + S(0.1) * t5 * t2;
-  const S t15 = t11 - t14;
-  const S t16 = t13 + S(0.4) * t6;
-  const S t17 = t12 - t14;
-  const S t18 = t13 - t10;
-  const S t19 = -t14 * qd(0) + t15 * qd(1) + t17 * qd(2);
-  const S t20 = t13 * qd(0) + t16 * qd(1) + t18 * qd(2);
-  bias[0] = t19;
-  bias[1] = t20;
+  const S t11 = S(0.4) * t7 + S(0.5) * t9;
+  const S t12 = t10 + S(0.1) * t5 * t3;
+  const S t13 = t11 + S(0.1) * t5 * t2;
+  const S t14 = t12 + S(0.4) * t6;
+  const S t15 = t13 - S(0.4) * t7;
+  const S t16 = t12 - t10;
+  const S t17 = t13 - t11;
+  const S t18 = -t13 * qd(0) - t15 * qd(1) - t17 * qd(2);
+  const S t19 = t12 * qd(0) + t14 * qd(1) + t16 * qd(2);
+  bias[0] = t18;
+  bias[1] = t19;
   // clang-format on
   return bias;
 }

@@ -43,8 +43,11 @@ SymPoint point_terms(const SymModel& sm, const Kinematics& kin, Program& program
     const Vec3 edot = program.let(sym::cross(kin.velocity[c].angular, e));
     Vec3 column_rate = edot;
     if (joint.type == JointType::kRevolute) {
+      // (the differences bound before they enter a product: GiNaC would normalise a sum inside
+      // a product by its integer content, whose sign follows its run-dependent term order)
       const Vec3 arm = program.let(p.x - kin.pose[c].origin);
-      column_rate = program.let(sym::cross(edot, arm) + sym::cross(e, p.v - kin.velocity[c].origin));
+      const Vec3 relative = program.let(p.v - kin.velocity[c].origin);
+      column_rate = program.let(sym::cross(edot, arm) + sym::cross(e, relative));
     }
     p.bias = p.bias + ex(sm.qd[static_cast<std::size_t>(joint.coordinate)]) * column_rate;
   }
@@ -80,7 +83,7 @@ SymConstraints derive_constraints(const SymModel& sm, const Kinematics& kin, Pro
         b_row[i] = program.let(d[0] * jac[i] + d[1] * jac[n + i] + d[2] * jac[2 * n + i]);
       bias = sym::dot(d, p.bias);
       if (row.body_fixed_direction) {
-        const Vec3 ddot = sym::cross(kin.velocity[static_cast<std::size_t>(row.body)].angular, d);
+        const Vec3 ddot = program.let(sym::cross(kin.velocity[static_cast<std::size_t>(row.body)].angular, d));
         bias += sym::dot(ddot, p.v);
       }
       if (row.holonomic()) phi = sym::dot(d, p.x) - s[0];

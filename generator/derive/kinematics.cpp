@@ -115,8 +115,10 @@ std::vector<ex> point_jacobian(const SymModel& sm, const Kinematics& kin, Progra
     if (joint.coordinate < 0) continue;
     const auto i = static_cast<std::size_t>(joint.coordinate);
     const Vec3& e = kin.joint_axis[static_cast<std::size_t>(j)];
+    // (the arm bound before it enters the products: GiNaC would normalise a sum inside a
+    // product by its integer content, whose sign follows its run-dependent term order)
     const Vec3 column = joint.type == JointType::kRevolute
-                            ? program.let(sym::cross(e, x - kin.pose[static_cast<std::size_t>(joint.child)].origin))
+                            ? program.let(sym::cross(e, program.let(x - kin.pose[static_cast<std::size_t>(joint.child)].origin)))
                             : e;
     for (std::size_t r = 0; r < 3; ++r) jac[r * n + i] = column[r];
   }

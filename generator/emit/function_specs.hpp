@@ -76,6 +76,15 @@ std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n);
 /// forward_dynamics_form picks the loop, forward_dynamics_loop.in.
 std::string forward_dynamics_template(const Model& model);
 
+/// forward_dynamics of the system `sm` (its model gives the tree of the L^T D L factor);
+/// the unrolled form adds its L^T D L to `program`.
+FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program);
+
+/// forward_dynamics_derivatives of the system `sm`: straight-line from the partials `id`
+/// where given and the tree allows, else loops calling inverse_dynamics_derivatives.
+FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
+                                               Program& program);
+
 /// bias (V + G) and forward_dynamics; the unrolled form adds its L^T D L to `program`.
 std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program);
 
@@ -83,6 +92,12 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
 /// inertial_parameters; the unrolled forward-dynamics derivatives add their solves to `program`.
 /// \param choice: unrolled or loops by their size (kAuto: kMaxUnrolledDerivativeFlops, and
 /// derivative_form for the regressor), or one form for all
+/// Makes inverse_dynamics_derivatives (its loop form) a loop over inverse_dynamics_directional,
+/// 2n calls (templates/inverse_dynamics_derivatives_directional.in): for the reduced system of a
+/// mimic model, whose directional derivative is projected where the recursion's loops over the
+/// full tree's arrays would not be. n: the reduced dof.
+void use_directional_loop(FunctionSpec& idd, int n);
+
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
                                            DerivativeChoice choice = DerivativeChoice::kAuto);
 
