@@ -68,16 +68,19 @@ target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_benc
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
 # The emitted derivatives against central differences, AutoDiff and MuJoCo's
-# mjd_transitionFD: chinup14 (generated/), the 32-dof chain and a random 7-dof 3D arm with
-# general axes and offsets (random-urdf.py, command in the file).
+# mjd_transitionFD: chinup14 (generated/), the 32-dof chain, a random 7-dof 3D arm with
+# general axes and offsets (random-urdf.py, command in the file) and the random 28-dof 3D
+# tree of the tests, whose inverse_dynamics_derivatives is the loop form.
 mbgen_add_model(mbgen_bench_arm7 MODEL models/arm7.urdf NAME arm7)
+mbgen_add_model(mbgen_bench_tree28 MODEL ${PROJECT_SOURCE_DIR}/tests/models/random_tree28.urdf NAME tree28)
 add_executable(derivatives_bench derivatives_bench.cpp mujoco_peer.cpp)
 add_dependencies(derivatives_bench bench_chain_headers)
 target_include_directories(derivatives_bench PRIVATE ${chain_gen_dir})
 target_include_directories(derivatives_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_compile_definitions(derivatives_bench PRIVATE
   MBGEN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBGEN_BENCH_CHAIN_DIR="${chain_dir}")
-target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_arm7 mbgen_bench_models
+target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_arm7 mbgen_bench_tree28
+  mbgen_bench_models
   benchmark::benchmark ${MUJOCO_LIBRARY} mbgen_warnings)
 
 # chinup14 with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated under its own name

@@ -4,7 +4,8 @@
 // functions, and MuJoCo 2.2.2's mjd_transitionFD (centered differences of mj_step, from
 // which d qdd / d (q, qd, tau) follow); plus one inverse_dynamics and one forward_dynamics
 // call for the ratios. Models: chinup14 (generated/), a random 7-dof 3D arm with general
-// axes and offsets (bench/models/arm7.urdf) and the 32-dof planar chain. One process, the
+// axes and offsets (bench/models/arm7.urdf), the 32-dof planar chain and the random 28-dof 3D
+// tree of the tests (tests/models/random_tree28.urdf: the loop form). One process, the
 // same seeded states for every method, and before any timing a cross-check that every
 // method computes the same matrices (printed; abort beyond the limits below).
 //   derivatives_bench [google-benchmark flags]
@@ -21,6 +22,7 @@
 #include "arm7.hpp"
 #include "chain32.hpp"
 #include "chinup14.hpp"
+#include "tree28.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -53,9 +55,12 @@ constexpr double kMujocoAgreement = 1e-4;
 constexpr double kMujocoEps = 1e-6;  // mjd_transitionFD's step (MuJoCo's own default in its tests)
 
 // One generated header behind static functions, so every benchmark is written once.
-#define MBGEN_BENCH_DERIVATIVE_MODEL(ID)                                                      \
+// AUTODIFF: whether AutoDiff through the header is timed (off for the 28-dof 3D tree, whose
+// AutoDiff instantiations need 11 GB and minutes to compile).
+#define MBGEN_BENCH_DERIVATIVE_MODEL(ID, AUTODIFF)                                            \
   struct ID {                                                                                 \
     static constexpr const char* kName = #ID;                                                 \
+    static constexpr bool kAutoDiff = AUTODIFF;                                               \
     static constexpr int kDof = mbgen::models::ID::kDof;                                      \
     using Vec = Eigen::Matrix<double, kDof, 1>;                                               \
     using Mat = Eigen::Matrix<double, kDof, kDof>;                                            \
@@ -74,9 +79,10 @@ constexpr double kMujocoEps = 1e-6;  // mjd_transitionFD's step (MuJoCo's own de
       return mbgen::models::ID::forward_dynamics_derivatives(q, qd, tau);                     \
     }                                                                                         \
   }
-MBGEN_BENCH_DERIVATIVE_MODEL(chinup14);
-MBGEN_BENCH_DERIVATIVE_MODEL(arm7);
-MBGEN_BENCH_DERIVATIVE_MODEL(chain32);
+MBGEN_BENCH_DERIVATIVE_MODEL(chinup14, true);
+MBGEN_BENCH_DERIVATIVE_MODEL(arm7, true);
+MBGEN_BENCH_DERIVATIVE_MODEL(chain32, true);
+MBGEN_BENCH_DERIVATIVE_MODEL(tree28, false);
 #undef MBGEN_BENCH_DERIVATIVE_MODEL
 
 template <class G>
@@ -247,21 +253,25 @@ void add_model(const std::string& path) {
   for (std::size_t i = 0; i < kStates; ++i) {
     const auto did = G::id_derivatives(s->q[i], s->qd[i], s->qdd[i]);
     const IdPartials<G> fid = id_by_differences<G>(s->q[i], s->qd[i], s->qdd[i]);
-    const IdPartials<G> aid = id_by_autodiff<G>(s->q[i], s->qd[i], s->qdd[i]);
     compare("dID/" + m + " dtau_dq: central differences", fid.dtau_dq, did.dtau_dq, kFdAgreement);
     compare("dID/" + m + " dtau_dqd: central differences", fid.dtau_dqd, did.dtau_dqd, kFdAgreement);
-    compare("dID/" + m + " dtau_dq: AutoDiff", aid.dtau_dq, did.dtau_dq, kAutoDiffAgreement);
-    compare("dID/" + m + " dtau_dqd: AutoDiff", aid.dtau_dqd, did.dtau_dqd, kAutoDiffAgreement);
+    if constexpr (G::kAutoDiff) {
+      const IdPartials<G> aid = id_by_autodiff<G>(s->q[i], s->qd[i], s->qdd[i]);
+      compare("dID/" + m + " dtau_dq: AutoDiff", aid.dtau_dq, did.dtau_dq, kAutoDiffAgreement);
+      compare("dID/" + m + " dtau_dqd: AutoDiff", aid.dtau_dqd, did.dtau_dqd, kAutoDiffAgreement);
+    }
     const auto dfd = G::fd_derivatives(s->q[i], s->qd[i], s->tau[i]);
     compare("dFD/" + m + " qdd: emitted vs state", dfd.qdd, s->qdd[i], kAutoDiffAgreement);
     const FdPartials<G> ffd = fd_by_differences<G>(s->q[i], s->qd[i], s->tau[i]);
-    const FdPartials<G> afd = fd_by_autodiff<G>(s->q[i], s->qd[i], s->tau[i]);
     compare("dFD/" + m + " dqdd_dq: central differences", ffd.dqdd_dq, dfd.dqdd_dq, kFdAgreement);
     compare("dFD/" + m + " dqdd_dqd: central differences", ffd.dqdd_dqd, dfd.dqdd_dqd, kFdAgreement);
     compare("dFD/" + m + " dqdd_dtau: central differences", ffd.dqdd_dtau, dfd.dqdd_dtau, kFdAgreement);
-    compare("dFD/" + m + " dqdd_dq: AutoDiff", afd.dqdd_dq, dfd.dqdd_dq, kAutoDiffAgreement);
-    compare("dFD/" + m + " dqdd_dqd: AutoDiff", afd.dqdd_dqd, dfd.dqdd_dqd, kAutoDiffAgreement);
-    compare("dFD/" + m + " dqdd_dtau: AutoDiff", afd.dqdd_dtau, dfd.dqdd_dtau, kAutoDiffAgreement);
+    if constexpr (G::kAutoDiff) {
+      const FdPartials<G> afd = fd_by_autodiff<G>(s->q[i], s->qd[i], s->tau[i]);
+      compare("dFD/" + m + " dqdd_dq: AutoDiff", afd.dqdd_dq, dfd.dqdd_dq, kAutoDiffAgreement);
+      compare("dFD/" + m + " dqdd_dqd: AutoDiff", afd.dqdd_dqd, dfd.dqdd_dqd, kAutoDiffAgreement);
+      compare("dFD/" + m + " dqdd_dtau: AutoDiff", afd.dqdd_dtau, dfd.dqdd_dtau, kAutoDiffAgreement);
+    }
     peer->mujoco->transition_fd(peer->q[i], peer->qd[i], peer->tau[i], kMujocoEps);
     const auto mj = peer->mujoco->derivatives_from_transition();
     compare("dFD/" + m + " dqdd_dq: MuJoCo mjd_transitionFD", mj[0], dfd.dqdd_dq, kMujocoAgreement);
@@ -275,11 +285,13 @@ void add_model(const std::string& path) {
   add("dID" + mid + "emitted", [s](std::size_t i) { keep(G::id_derivatives(s->q[i], s->qd[i], s->qdd[i])); });
   add("dID" + mid + "central_differences",
       [s](std::size_t i) { keep(id_by_differences<G>(s->q[i], s->qd[i], s->qdd[i])); });
-  add("dID" + mid + "autodiff", [s](std::size_t i) { keep(id_by_autodiff<G>(s->q[i], s->qd[i], s->qdd[i])); });
+  if constexpr (G::kAutoDiff)
+    add("dID" + mid + "autodiff", [s](std::size_t i) { keep(id_by_autodiff<G>(s->q[i], s->qd[i], s->qdd[i])); });
   add("dFD" + mid + "emitted", [s](std::size_t i) { keep(G::fd_derivatives(s->q[i], s->qd[i], s->tau[i])); });
   add("dFD" + mid + "central_differences",
       [s](std::size_t i) { keep(fd_by_differences<G>(s->q[i], s->qd[i], s->tau[i])); });
-  add("dFD" + mid + "autodiff", [s](std::size_t i) { keep(fd_by_autodiff<G>(s->q[i], s->qd[i], s->tau[i])); });
+  if constexpr (G::kAutoDiff)
+    add("dFD" + mid + "autodiff", [s](std::size_t i) { keep(fd_by_autodiff<G>(s->q[i], s->qd[i], s->tau[i])); });
   Peer* p = peer.get();
   add("dFD" + mid + "mujoco_transitionFD", [p](std::size_t i) {
     p->mujoco->transition_fd(p->q[i], p->qd[i], p->tau[i], kMujocoEps);
@@ -309,6 +321,7 @@ int main(int argc, char** argv) {
     mbgen::bench::add_model<mbgen::bench::chinup14>(src + "/models/chinup14.yaml");
     mbgen::bench::add_model<mbgen::bench::arm7>(src + "/bench/models/arm7.urdf");
     mbgen::bench::add_model<mbgen::bench::chain32>(chains + "/chain32.urdf");
+    mbgen::bench::add_model<mbgen::bench::tree28>(src + "/tests/models/random_tree28.urdf");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "derivatives_bench: error: %s\n", e.what());
     return 1;

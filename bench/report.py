@@ -289,7 +289,8 @@ def targets(out, r, variants):
     out.append("| chinup14 header compiles <= 10 s at -O2 | %.2f s | %s |" % (comp, "yes" if comp <= 10 else "**no**"))
 
 
-DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"), ("chain32", "chain32 (32-dof planar)")]
+DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"), ("chain32", "chain32 (32-dof planar)"),
+                     ("tree28", "tree28 (28-dof 3D tree: loop form, no AutoDiff)")]
 # (model, quantity, limit in ns) of issue 16, on this machine at -O2
 DERIVATIVE_TARGETS = [("chinup14", "dID", 1000), ("chinup14", "dFD", 2500), ("arm7", "dID", 1000), ("arm7", "dFD", 2000)]
 
