@@ -64,7 +64,10 @@ target_compile_definitions(peers_bench PRIVATE
 if(bench_flags MATCHES "-march=native" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(kdl_peer.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 endif()
-target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_models
+# A random 3D tree of 44 dof (Talos' size; random-urdf.py, command in the file): the large-tree
+# speed of the default forms against MuJoCo (KDL times its inverse dynamics only: not a chain).
+mbgen_add_model(mbgen_bench_tree44 MODEL models/tree44.urdf NAME tree44)
+target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_models mbgen_bench_tree44
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
 # The emitted derivatives against central differences, AutoDiff and MuJoCo's

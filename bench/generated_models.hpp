@@ -12,6 +12,7 @@
 #include "chinup14.hpp"
 #include "chinup14_sym.hpp"
 #include "leg3.hpp"
+#include "tree44.hpp"
 
 #include <Eigen/Core>
 
@@ -43,6 +44,7 @@ MBGEN_BENCH_NUMERIC_MODEL(chain4);
 MBGEN_BENCH_NUMERIC_MODEL(chain8);
 MBGEN_BENCH_NUMERIC_MODEL(chain16);
 MBGEN_BENCH_NUMERIC_MODEL(chain32);
+MBGEN_BENCH_NUMERIC_MODEL(tree44);
 
 #undef MBGEN_BENCH_NUMERIC_MODEL
 

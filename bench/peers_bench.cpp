@@ -1,5 +1,6 @@
 // mbgen's generated dynamics against real peers in one process: Orocos KDL
-// (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), plus
+// (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), on the shipped
+// models, planar chains and a random 3D tree of 44 dof (bench/models/tree44.urdf), plus
 // mbgen's own numeric RNEA when runtime/mbgen/rnea.hpp exists. Same bodies
 // (built from the same mbgen::Model), same seeded random states, and before
 // any timing a cross-check that every implementation computes the same tau, M,
@@ -342,6 +343,7 @@ void register_all() {
   add_model<Generated_chain8>("chain8", "mbgen", peers_for(chains + "/chain8.urdf"), true);
   add_model<Generated_chain16>("chain16", "mbgen", peers_for(chains + "/chain16.urdf"), true);
   add_model<Generated_chain32>("chain32", "mbgen", peers_for(chains + "/chain32.urdf"), true);
+  add_model<Generated_tree44>("tree44", "mbgen", peers_for(src + "/bench/models/tree44.urdf"), true);
 }
 
 bool report_agreement() {

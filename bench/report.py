@@ -25,7 +25,7 @@ QUANTITIES = [("ID", "inverse dynamics tau(q, qd, qdd)"), ("M", "mass matrix M(q
 PARTS = [("TRIG/%s/sincos", "sin and cos of every hinge"),
          ("TRIG/%s/eigen_array", "the same with Eigen array sin, cos (no heap)"), ("SOLVE/%s/ldlt", "Eigen::LDLT factor + solve of M"),
          ("SOLVE/%s/llt", "Eigen::LLT factor + solve of M")]
-MODELS = ["leg3", "arm3d", "chinup14", "chain2", "chain4", "chain8", "chain16", "chain32"]
+MODELS = ["leg3", "arm3d", "chinup14", "chain2", "chain4", "chain8", "chain16", "chain32", "tree44"]
 PEERS = [("kdl", "KDL"), ("kdl_id_columns", "KDL n x ID"), ("mujoco", "MuJoCo full"),
          ("mujoco_rne", "MuJoCo kin+RNE"), ("rnea", "numeric RNEA")]
 
