@@ -138,6 +138,7 @@ def main():
     scaling(out, r)
     targets(out, r, variants)
     derivatives(out, r)
+    compile_functions(out, r)
     open(args.out, "w").write("\n".join(out) + "\n")
     if args.readme:
         readme_summary(args.readme, variants)
@@ -293,6 +294,32 @@ DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D 
                      ("tree28", "tree28 (28-dof 3D tree: loop form, no AutoDiff)")]
 # (model, quantity, limit in ns) of issue 16, on this machine at -O2
 DERIVATIVE_TARGETS = [("chinup14", "dID", 1000), ("chinup14", "dFD", 2500), ("arm7", "dID", 1000), ("arm7", "dFD", 2000)]
+
+
+def compile_functions(out, r):
+    """Each emitted function compiled alone (compile_functions.py), against issue 18's 20 s and 1 GB."""
+    files = sorted(f for f in os.listdir(r) if f.startswith("compile_functions_") and f.endswith(".json"))
+    if not files:
+        return
+    out.append("\n### Compile time of each emitted function (`bench/compile_functions.py`)\n")
+    out.append("One translation unit per function of the default forms (`--derivatives auto`), instantiated with "
+               "double, `g++ -std=c++17 -O2 -c`, wall s and the compiler's peak RSS; about 2-5 s of each is "
+               "parsing the whole umbrella header. Target (issue 18): every function <= 20 s and <= 1 GB.\n")
+    for f in files:
+        data = json.load(open(os.path.join(r, f)))
+        rows = data["rows"]
+        for model in dict.fromkeys(row["model"] for row in rows):
+            out.append("%s (`%s`, load average at the end of the file's run %s):\n" % (
+                model, data["compiler"], ", ".join("%.2f" % x for x in data["load"])))
+            out.append("| function | flops | wall s | peak RSS MiB | <= 20 s and <= 1 GB |")
+            out.append("|---|---|---|---|---|")
+            for row in rows:
+                if row["model"] != model:
+                    continue
+                ok = row["wall_s"] <= 20 and row["rss_mib"] <= 1024
+                out.append("| %s | %d | %.2f | %.0f | %s |" % (row["function"], row["flops"], row["wall_s"],
+                                                               row["rss_mib"], "yes" if ok else "**no**"))
+            out.append("")
 
 
 def derivatives(out, r):
