@@ -92,6 +92,9 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym)
 # them by default: generated_derivatives_loop_test
 mbgen_add_model(mbgen_tree7_loop MODEL models/random_tree7.urdf NAME tree7_loop DERIVATIVES loop)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_loop)
+mbgen_add_model(mbgen_tree7_sym_loop MODEL models/random_tree7.urdf NAME tree7_sym_loop PARAMS symbolic
+  DERIVATIVES loop)
+target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym_loop)
 # These instantiate the large emitted derivative functions for many models, in double and
 # with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
 # compiler error in gimple_duplicate_bb on one), seconds at -O0, where they still run in
