@@ -21,15 +21,7 @@ using mbgen::CollocationCost;
 using mbgen::CollocationHessian;
 using mbgen::CollocationOptions;
 using mbgen::CollocationResult;
-using mbgen::test::Arm2AutoDiffDynamics;
-using mbgen::test::Arm2Dynamics;
-using mbgen::test::Arm3dDynamics;
-using mbgen::test::double_integrator;
-using mbgen::test::LinearDynamics;
-using mbgen::test::max_abs;
-using mbgen::test::recomputed_violation;
-using mbgen::test::rest_to_rest;
-using mbgen::test::WithoutHessian;
+using namespace mbgen::test;  // the adapters of collocation_adapters.hpp
 namespace arm2 = mbgen::models::arm2;
 namespace arm3d = mbgen::models::arm3d;
 
