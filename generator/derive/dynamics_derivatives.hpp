@@ -73,11 +73,12 @@ enum class DerivativeChoice { kAuto, kUnrolled, kLoop };
 inline constexpr long kMaxUnrolledDerivativeFlops = 12000;
 
 /// Largest n times the inverse dynamics' flops for which forward-mode differentiation
-/// is tried (and the partials derived for kAuto's choice) and the regressor unrolled. Forward mode costs a few times n/2 inverse
-/// dynamics (chinup14: 9x at 14 dof, 3 500; the 32-dof planar chain: 30x, 30 700; a
-/// 7-dof 3D arm: 8x, 16 400), the loops 2n directional derivatives of 2.2-2.4 inverse
-/// dynamics each. A random 3D tree of 28 dof (215 000) is past it, where forward mode
-/// reaches 140 000 operations (44 dof: 240 000; past the temporaries limit at 64).
+/// is tried (and the partials derived for kAuto's choice) and the regressor unrolled.
+/// Forward mode costs a few times n/2 inverse dynamics (chinup14: 9x at 14 dof, 3 500;
+/// the 32-dof planar chain: 30x, 30 700; a 7-dof 3D arm: 8x, 16 400), the regressor's
+/// loop one inverse_dynamics_from_parameters per column. A random 3D tree of 28 dof
+/// (215 000) is past it, where forward mode reaches 140 000 operations (44 dof: 240 000;
+/// past the temporaries limit at 64).
 inline constexpr long kMaxUnrolledDerivativeWork = 60000;
 
 /// kUnrolled when n * inverse_dynamics_flops <= kMaxUnrolledDerivativeWork, else kLoop.
