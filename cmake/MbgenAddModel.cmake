@@ -1,7 +1,7 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
 #                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>]
 #                 [INERTIA strict|lenient] [SNAP_ANGLES <tol>]
-#                 [DERIVATIVES auto|unrolled|loop] [SLEEF])
+#                 [DERIVATIVES auto|unrolled|loop] [DYNAMICS auto|unrolled|loop] [SLEEF])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
@@ -14,7 +14,8 @@
 # lenient accepts vendor inertia tensors that no rigid body can have, with a
 # warning each, as long as the mass matrix stays positive definite; SNAP_ANGLES is
 # --snap-angles; DERIVATIVES is --derivatives: the derivative functions unrolled or
-# as loops, by their cost (auto) or as given). SLEEF defines
+# as loops, by their cost (auto) or as given; DYNAMICS is --dynamics, the same for M, V,
+# G, tau, bias, Kane's a and forward dynamics). SLEEF defines
 # MBGEN_USE_SLEEF for every target that links <target> and links SLEEF (Debian
 # libsleef-dev): the sin and cos of the joint angles are then computed four at a
 # time in code compiled with AVX2 (-mavx2, or -march=native on an AVX2 machine).
@@ -28,7 +29,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES;DERIVATIVES" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES;DERIVATIVES;DYNAMICS" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -80,6 +81,12 @@ function(mbgen_add_model target)
       message(FATAL_ERROR "mbgen_add_model(${target}): DERIVATIVES must be auto, unrolled or loop, not '${arg_DERIVATIVES}'")
     endif()
     list(APPEND options --derivatives ${arg_DERIVATIVES})
+  endif()
+  if(arg_DYNAMICS)
+    if(NOT arg_DYNAMICS MATCHES "^(auto|unrolled|loop)$")
+      message(FATAL_ERROR "mbgen_add_model(${target}): DYNAMICS must be auto, unrolled or loop, not '${arg_DYNAMICS}'")
+    endif()
+    list(APPEND options --dynamics ${arg_DYNAMICS})
   endif()
   if(arg_SUBJECT)
     list(APPEND options --subject ${arg_SUBJECT})

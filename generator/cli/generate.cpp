@@ -60,6 +60,7 @@ struct GenerateCliOptions {
   std::string inertia = "strict";
   double snap_angles = 0.0;
   std::string derivatives = "auto";
+  std::string dynamics = "auto";
 };
 
 int run_generate(const GenerateCliOptions& o) {
@@ -97,11 +98,13 @@ int run_generate(const GenerateCliOptions& o) {
   g.derivatives = o.derivatives == "loop"       ? DerivativeChoice::kLoop
                   : o.derivatives == "unrolled" ? DerivativeChoice::kUnrolled
                                                 : DerivativeChoice::kAuto;
-  g.option_summary = fmt::format("{}, params {}{}{}{}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
+  g.dynamics = o.dynamics == "loop" ? LoopChoice::kLoop : o.dynamics == "unrolled" ? LoopChoice::kUnrolled : LoopChoice::kAuto;
+  g.option_summary = fmt::format("{}, params {}{}{}{}{}{}", o.subject.empty() ? "default subject" : "subject " + o.subject, o.params,
                                  o.gravity.empty() ? "" : fmt::format(", gravity [{}, {}, {}]", o.gravity[0], o.gravity[1], o.gravity[2]),
                                  o.inertia == "lenient" ? ", inertia lenient" : "",
                                  o.snap_angles > 0.0 ? fmt::format(", snap angles {:g}", o.snap_angles) : "",
-                                 o.derivatives == "auto" ? "" : ", derivatives " + o.derivatives);
+                                 o.derivatives == "auto" ? "" : ", derivatives " + o.derivatives,
+                                 o.dynamics == "auto" ? "" : ", dynamics " + o.dynamics);
   g.progress = [](const std::string& line) { std::cerr << "mbgen generate: " << line << "\n"; };
   g.max_temporaries = o.max_temporaries;
   g.interrupted = [] { return g_signal != 0; };
@@ -132,6 +135,11 @@ void add_generate_command(CLI::App& app, int& result) {
   cmd->add_option("--derivatives", opts->derivatives,
                   "auto: the derivative functions unrolled or as loops over the tree by their size (loops past 12000 "
                   "operations); unrolled or loop: that form for all of them (loops compile faster)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
+  cmd->add_option("--dynamics", opts->dynamics,
+                  "auto: M, V, G, inverse dynamics, bias, Kane's a and forward dynamics unrolled or, for a large tree "
+                  "(past 20000 operations + 5 per entry), as loops over the tree; unrolled or loop: that form for all")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");

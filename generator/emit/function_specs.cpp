@@ -4,6 +4,7 @@
 #include "forward_dynamics.hpp"
 #include "joint_frames.hpp"
 #include "rnea_derivatives.hpp"
+#include "tree_loops.hpp"
 
 #include <fmt/format.h>
 
@@ -75,13 +76,6 @@ namespace {
 const char* const kForwardDynamicsBrief =
     "Forward dynamics qdd = M(q)^-1 (tau - V(q, qd) - G(q)): M and V + G in one body, then an\n"
     "/// unpivoted L^T D L factorisation of M along the tree (no fill-in) and its solve, ";
-
-// integers for an array initialiser, 16 to a line
-std::string int_list(const std::vector<int>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i % 16 ? ", " : i ? ",\n      " : "\n      ") + std::to_string(v[i]);
-  return s;
-}
 
 std::vector<GiNaC::ex> flatten(const std::vector<sym::Vec3>& per_body) {
   std::vector<GiNaC::ex> v;
@@ -168,53 +162,6 @@ OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<b
   ops.muls = n * (72 + 106 + 168) + 6 * hinges + 12 * packed + 19 * (packed - n);
   ops.adds = n * (60 + 86 + 132) + 3 * hinges + 34 * (n - roots) + 10 * packed + 16 * (packed - n);
   return ops;
-}
-
-// The straight-line inputs of inverse_dynamics_derivatives_loop.in by tree position: each
-// joint's world axis and child origin (hinges), and the mass, first moment and inertia
-// about the world origin of the bodies it moves (its child and what is welded to it)
-std::vector<Output> world_recursion_loop_inputs(const SymModel& sm, const CoordinateTree& tree,
-                                                const std::vector<bool>& revolute, Program& program) {
-  const Model& model = sm.model();
-  const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
-  const WorldInertia own = body_inertia_world(sm, kin, program);
-  const std::size_t n = tree.coordinate.size();
-  std::vector<int> position(n);
-  for (std::size_t i = 0; i < n; ++i) position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
-  std::vector<int> link(model.bodies.size(), -1);
-  for (const Joint& joint : model.joints)
-    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
-                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
-                                                      : link[static_cast<std::size_t>(joint.parent)];
-  std::vector<GiNaC::ex> mass(n, 0);
-  std::vector<sym::Vec3> moment(n, sym::zero3());
-  std::vector<sym::Mat3> inertia(n, {sym::zero3(), sym::zero3(), sym::zero3()});
-  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
-    if (link[b] < 0) continue;  // welded to the root
-    const auto i = static_cast<std::size_t>(link[b]);
-    mass[i] += own.mass[b];
-    for (std::size_t r = 0; r < 3; ++r) {
-      moment[i][r] += own.first_moment[b][r];
-      for (std::size_t c = 0; c < 3; ++c) inertia[i][r][c] += own.inertia[b][r][c];
-    }
-  }
-  std::vector<Output> out;
-  const auto add = [&out](std::string lvalue, const GiNaC::ex& value) {
-    if (!value.is_zero()) out.push_back({std::move(lvalue), value});
-  };
-  constexpr std::size_t kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto joint = static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(tree.coordinate[i])]);
-    const auto child = static_cast<std::size_t>(model.joints[joint].child);
-    for (std::size_t r = 0; r < 3; ++r) {
-      add(fmt::format("axis({}, {})", r, i), kin.joint_axis[joint][r]);
-      if (revolute[i]) add(fmt::format("origin({}, {})", r, i), kin.pose[child].origin[r]);
-      add(fmt::format("moment({}, {})", r, i), moment[i][r]);
-    }
-    add(fmt::format("mass[{}]", i), mass[i]);
-    for (std::size_t e = 0; e < 6; ++e) add(fmt::format("inertia({}, {})", e, i), inertia[i][kRow[e]][kCol[e]]);
-  }
-  return out;
 }
 
 }  // namespace
@@ -382,20 +329,18 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d
     idd.brief += "\n/// The analytical Newton-Euler derivative recursion in world axes (one or two 6-vector dot\n"
                  "/// products per entry) as loops over the tree: the joints' world axes and origins and the links'\n"
                  "/// inertias straight-line, the spatial algebra numeric (compiles in seconds at any size).";
-    const CoordinateTree tree = coordinate_tree(sm.model());
-    std::vector<bool> revolute;
+    const TreeLoopModel tm = tree_loop_model(sm);
+    const CoordinateTree& tree = tm.tree;
+    const std::vector<bool>& revolute = tm.revolute;
     std::string flags;
-    for (const int k : tree.coordinate) {
-      revolute.push_back(sm.model().coordinate_joint(k).type == JointType::kRevolute);
-      flags += std::string(flags.empty() ? "" : ", ") + (revolute.back() ? "true" : "false");
-    }
+    for (const bool r : revolute) flags += std::string(flags.empty() ? "" : ", ") + (r ? "true" : "false");
     std::string root_acceleration;
     for (const GiNaC::ex& g : sm.gravity)
       root_acceleration += fmt::format("{}S({})", root_acceleration.empty() ? "" : ", ",
                                        format_double(g.is_zero() ? 0.0 : -GiNaC::ex_to<GiNaC::numeric>(g.evalf()).to_double()));
     idd.template_file = "inverse_dynamics_derivatives_loop.in";
     idd.template_inputs = {"qd", "qdd"};
-    idd.extra = world_recursion_loop_inputs(sm, tree, revolute, program);
+    idd.extra = world_link_inputs(sm, tm, program);
     idd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
                            {"PARENTS", int_list(tree.parent)},
                            {"REVOLUTE", flags},

@@ -6,6 +6,7 @@
 #include "model_io.hpp"
 #include "program.hpp"
 #include "templates.hpp"
+#include "tree_loops.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -231,6 +232,10 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
                            : !spec.fields.empty()      ? "struct_function.in"
                            : spec.shape.per_body       ? "array_function.in"
                                                        : "function.in";
+  if (file == "forward_dynamics_loop.in" || file == "forward_dynamics_derivatives_loop.in") {
+    values.emplace("LINKS", "");  // M and V + G straight-line unless on the tree loops (tree_loops.cpp)
+    values.emplace("FILL", "");
+  }
   if (!spec.result_struct.empty()) {
     // a struct of matrices: the members the body writes zeroed first; NaN in all of them where the template says so
     std::string zero, nan;
@@ -260,7 +265,8 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   } else {
     values.emplace("RETURN_TYPE", returned);
     values.emplace("RESULT_TYPE", element);
-    if (spec.template_file.empty()) values.emplace("PRE", spec.pre);  // a template of its own states its own
+    if (spec.template_file.empty() || file == "tree_function.in")
+      values.emplace("PRE", spec.pre);  // a template of its own states its own
   }
   OpCount ops = body.ops;
   ops += in_template;
@@ -304,7 +310,7 @@ namespace {
 // (mimic: the reduced system of a model with mimic joints, else null)
 std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& options, const SymModel& sm,
                                     const MimicSystem* mimic, Program& program,
-                                    std::map<std::string, std::string>& tpl, const std::string& hash,
+                                    std::map<std::string, std::string>& tpl, std::string hashed,
                                     const std::function<void(const std::string&)>& progress,
                                     const std::function<void()>& check_interrupt) {
   using Clock = std::chrono::steady_clock;
@@ -351,6 +357,16 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       constraint_holonomic += std::string(constraint_holonomic.empty() ? "" : ", ") + (row.holonomic() ? "true" : "false");
     }
   }
+  const bool tree_loops = apply_tree_loops(specs, sm, program, options.dynamics);
+  if (tree_loops) {
+    const bool converted_fd = std::any_of(specs.begin(), specs.end(), [&](const FunctionSpec& s) {
+      return s.name == "forward_dynamics" && s.template_file != forward_dynamics_template(model);
+    });
+    std::vector<std::string> extra{"tree_loops.in", "tree_function.in"};
+    if (converted_fd) extra.emplace_back("forward_dynamics_loop.in");
+    for (const std::string& t : extra) hashed += t + '\0' + tpl[t] + '\0';
+  }
+  const std::string hash = sha256_hex(hashed);
   if (mimic) {
     start = Clock::now();
     mimic->reduce(specs, program);
@@ -419,7 +435,8 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       {"GRAVITY", fmt::format("{}, {}, {}", format_double(model.gravity.x()), format_double(model.gravity.y()),
                               format_double(model.gravity.z()))},
       {"PARAMETERS", (mimic ? mimic->table() : "") +
-                         (options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : "")}};
+                         (options.mode == ParamMode::kSymbolic ? parameters_block(model, tpl["parameters.in"]) : "") +
+                         (tree_loops ? tree_loops_block(sm, tpl["tree_loops.in"]) : "")}};
   files.push_back({dir + "model_info.hpp", fill_template(tpl["model_info.hpp.in"], info, "model_info.hpp.in")});
 
   // one header per quantity, holding its functions in spec order
@@ -493,7 +510,9 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
     tpl[t] = read_text_file(options.template_dir / t);
     hashed += t + '\0' + tpl[t] + '\0';
   }
-  const std::string hash = sha256_hex(hashed);
+  // the large-tree forms' templates, hashed after these where a function uses them (emit_all)
+  for (const char* t : {"tree_loops.in", "tree_function.in", "forward_dynamics_loop.in"})
+    if (!tpl.count(t)) tpl[t] = read_text_file(options.template_dir / t);
 
   // one Program for all derivations: hash-consing shares the joint frames and
   // body kinematics between Newton-Euler, Kane and the kinematics functions
@@ -504,7 +523,7 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   program.set_max_temporaries(options.max_temporaries);
   program.set_interrupt_check(options.interrupted);
   try {
-    return emit_all(model, options, sm, mimic.get(), program, tpl, hash, progress, check_interrupt);
+    return emit_all(model, options, sm, mimic.get(), program, tpl, hashed, progress, check_interrupt);
   } catch (const ExpressionLimitError& e) {
     throw ModelError(options.model_file_name, 0, "",
                      fmt::format("expression size: {} (--max-temporaries {}); the model is too large to generate",

@@ -8,6 +8,7 @@
 #include "emit_cpp.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
+#include "tree_loops.hpp"
 
 #include <mbgen/constraint_set.hpp>
 #include <mbgen/model.hpp>
@@ -37,6 +38,7 @@ struct GenerateOptions {
   std::string constraints_file_name;  ///< shown in the banner (no directories) when there are rows
   std::string constraints_text;       ///< the constraints file's bytes, hashed into the banner
   DerivativeChoice derivatives = DerivativeChoice::kAuto;  ///< form of the derivative functions
+  LoopChoice dynamics = LoopChoice::kAuto;  ///< form of M, V, G, tau, bias, Kane's a, forward dynamics
 };
 
 struct GeneratedFile {

@@ -1,0 +1,249 @@
+#include "tree_loops.hpp"
+
+#include "joint_frames.hpp"
+#include "kinematics.hpp"
+#include "templates.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace mbgen {
+
+long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values) {
+  const auto entries = std::count_if(values.begin(), values.end(), [](const GiNaC::ex& e) { return !e.is_zero(); });
+  return count_flops(program, values) + 5 * static_cast<long>(entries);
+}
+
+bool use_tree_loop(LoopChoice choice, const Model& model, const Program& program, const std::vector<GiNaC::ex>& values) {
+  if (!model.mimics.empty() || choice == LoopChoice::kUnrolled) return false;
+  return choice == LoopChoice::kLoop || unrolled_cost(program, values) > kMaxUnrolledCost;
+}
+
+std::string int_list(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i % 16 ? ", " : i ? ",\n      " : "\n      ") + std::to_string(v[i]);
+  return s;
+}
+
+TreeLoopModel tree_loop_model(const SymModel& sm) {
+  TreeLoopModel tm{coordinate_tree(sm.model()), {}};
+  for (const int k : tm.tree.coordinate) tm.revolute.push_back(sm.model().coordinate_joint(k).type == JointType::kRevolute);
+  return tm;
+}
+
+std::vector<Output> world_link_inputs(const SymModel& sm, const TreeLoopModel& tm, Program& program,
+                                      const std::string& prefix) {
+  const Model& model = sm.model();
+  const CoordinateTree& tree = tm.tree;
+  const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
+  const WorldInertia own = body_inertia_world(sm, kin, program);
+  const std::size_t n = tree.coordinate.size();
+  std::vector<int> position(n);
+  for (std::size_t i = 0; i < n; ++i) position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
+  std::vector<int> link(model.bodies.size(), -1);
+  for (const Joint& joint : model.joints)
+    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
+                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
+                                                      : link[static_cast<std::size_t>(joint.parent)];
+  std::vector<GiNaC::ex> mass(n, 0);
+  std::vector<sym::Vec3> moment(n, sym::zero3());
+  std::vector<sym::Mat3> inertia(n, {sym::zero3(), sym::zero3(), sym::zero3()});
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    if (link[b] < 0) continue;  // welded to the root
+    const auto i = static_cast<std::size_t>(link[b]);
+    mass[i] += own.mass[b];
+    for (std::size_t r = 0; r < 3; ++r) {
+      moment[i][r] += own.first_moment[b][r];
+      for (std::size_t c = 0; c < 3; ++c) inertia[i][r][c] += own.inertia[b][r][c];
+    }
+  }
+  std::vector<Output> out;
+  const auto add = [&out, &prefix](const std::string& lvalue, const GiNaC::ex& value) {
+    if (!value.is_zero()) out.push_back({prefix + lvalue, value});
+  };
+  constexpr std::size_t kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto joint = static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(tree.coordinate[i])]);
+    const auto child = static_cast<std::size_t>(model.joints[joint].child);
+    for (std::size_t r = 0; r < 3; ++r) {
+      add(fmt::format("axis({}, {})", r, i), kin.joint_axis[joint][r]);
+      if (tm.revolute[i]) add(fmt::format("origin({}, {})", r, i), kin.pose[child].origin[r]);
+      add(fmt::format("moment({}, {})", r, i), moment[i][r]);
+    }
+    add(fmt::format("mass[{}]", i), mass[i]);
+    for (std::size_t e = 0; e < 6; ++e) add(fmt::format("inertia({}, {})", e, i), inertia[i][kRow[e]][kCol[e]]);
+  }
+  return out;
+}
+
+OpCount tree_motion_ops(const TreeLoopModel& tm) {
+  const long hinges = std::count(tm.revolute.begin(), tm.revolute.end(), true);
+  OpCount ops;
+  ops.muls = 6 * hinges;
+  ops.adds = 3 * hinges;
+  return ops;
+}
+
+namespace {
+
+long non_roots(const CoordinateTree& tree) {
+  return static_cast<long>(std::count_if(tree.parent.begin(), tree.parent.end(), [](int p) { return p >= 0; }));
+}
+
+}  // namespace
+
+// per position: V_p x S 18 mul 12 add, V 6 and 6, A 12 and 12, the momenta 24 and 18, the
+// force 42 and 36, tau 6 and 5; 6 adds per subtree sum into a parent
+OpCount tree_inverse_dynamics_ops(const TreeLoopModel& tm) {
+  const auto n = static_cast<long>(tm.tree.parent.size());
+  OpCount ops = tree_motion_ops(tm);
+  ops.muls += 108 * n;
+  ops.adds += 89 * n + 6 * non_roots(tm.tree);
+  return ops;
+}
+
+// per position I^C S 24 mul 18 add, per packed entry 6 and 5; 10 adds per composite sum
+OpCount tree_mass_matrix_ops(const TreeLoopModel& tm) {
+  const auto n = static_cast<long>(tm.tree.parent.size());
+  const auto packed = static_cast<long>(tm.tree.row.size());
+  OpCount ops = tree_motion_ops(tm);
+  ops.muls += 24 * n + 6 * packed;
+  ops.adds += 18 * n + 5 * packed + 10 * non_roots(tm.tree);
+  return ops;
+}
+
+std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_template) {
+  const TreeLoopModel tm = tree_loop_model(sm);
+  std::string flags, root_acceleration;
+  for (const bool r : tm.revolute) flags += std::string(flags.empty() ? "" : ", ") + (r ? "true" : "false");
+  for (const GiNaC::ex& g : sm.gravity)
+    root_acceleration += fmt::format("{}{}", root_acceleration.empty() ? "" : ", ",
+                                     format_double(g.is_zero() ? 0.0 : -GiNaC::ex_to<GiNaC::numeric>(g.evalf()).to_double()));
+  return fill_template(tree_loops_template,
+                       {{"PACKED", std::to_string(tm.tree.row.size())},
+                        {"COORDINATES", int_list(tm.tree.coordinate)},
+                        {"PARENTS", int_list(tm.tree.parent)},
+                        {"REVOLUTE", flags},
+                        {"ROW_STARTS", int_list(tm.tree.row_start)},
+                        {"ROWS", int_list(tm.tree.row)},
+                        {"ROOT_ACCELERATION", root_acceleration}},
+                       "tree_loops.in");
+}
+
+namespace {
+
+const char* const kLoopsNote =
+    "\n/// As loops over the tree (model_info.hpp, detail::tree_*): the joints' world axes and origins and\n"
+    "/// the links' inertias about the world origin straight-line, the spatial algebra numeric.";
+
+const char* const kZero = "Eigen::Matrix<S, kDof, 1>::Zero()";
+
+// tau, bias, V or G by the loops' recursive Newton-Euler: velocities, accelerations, gravity
+std::string inverse_dynamics_loops(const std::string& result, bool velocity, bool acceleration, bool gravity) {
+  return fmt::format(
+      "  const Eigen::Matrix<S, kDof, 1> tree = detail::tree_inverse_dynamics<S>(links, {}, {}, {});\n"
+      "  for (int i = 0; i < kDof; ++i) {}[detail::kTreeCoordinate[i]] = tree[i];\n",
+      velocity ? "qd.template cast<S>()" : kZero, acceleration ? "qdd.template cast<S>()" : kZero,
+      gravity ? "true" : "false", result);
+}
+
+std::string mass_matrix_loops(const std::string& result) {
+  return fmt::format(
+      "  Eigen::Matrix<S, detail::kTreePacked, 1> m;\n"
+      "  detail::tree_mass_matrix<S>(links, m);\n"
+      "  {0}.setZero();\n"
+      "  for (int i = 0; i < kDof; ++i)\n"
+      "    for (int t = detail::kTreeRowStart[i]; t < detail::kTreeRowStart[i + 1]; ++t) {{\n"
+      "      const int r = detail::kTreeCoordinate[i], c = detail::kTreeCoordinate[detail::kTreeRow[t]];\n"
+      "      {0}(r, c) = m[t];\n"
+      "      {0}(c, r) = m[t];\n"
+      "    }}\n",
+      result);
+}
+
+// the straight-line inputs and the loops of forward_dynamics_loop.in or
+// forward_dynamics_derivatives_loop.in: M's packed rows and V + G from the tree loops
+void fill_forward_dynamics(FunctionSpec& spec, const std::vector<Output>& inputs, const TreeLoopModel& tm) {
+  spec.extra = inputs;
+  spec.template_values["LINKS"] = "  detail::TreeLinks<S> links;\n";
+  spec.template_values["FILL"] =
+      "  detail::tree_mass_matrix<S>(links, m);\n"
+      "  h = detail::tree_inverse_dynamics<S>(links, qd.template cast<S>(), Eigen::Matrix<S, kDof, 1>::Zero(), true);\n";
+  spec.template_ops += tree_mass_matrix_ops(tm);
+  spec.template_ops += tree_inverse_dynamics_ops(tm);
+  spec.brief += "\n/// M and V + G by the loops over the tree of model_info.hpp (detail::tree_*).";
+}
+
+std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {
+  std::vector<GiNaC::ex> v = spec.values;
+  for (const Output& o : spec.extra) v.push_back(o.value);
+  return v;
+}
+
+}  // namespace
+
+bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Program& program, LoopChoice choice) {
+  const Model& model = sm.model();
+  if (!model.mimics.empty() || choice == LoopChoice::kUnrolled) return false;
+  const TreeLoopModel tm = tree_loop_model(sm);
+  std::vector<Output> inputs;  // derived on first use
+  const auto links = [&]() -> const std::vector<Output>& {
+    if (inputs.empty()) inputs = world_link_inputs(sm, tm, program, "links.");
+    return inputs;
+  };
+  bool used = false;
+  for (FunctionSpec& spec : specs) {
+    const std::string& name = spec.name;
+    std::string loops;
+    OpCount ops;
+    std::vector<std::string> own;
+    if (name == "inverse_dynamics" || name == "bias" || name == "coriolis" || name == "gravity") {
+      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      const bool velocity = name != "gravity", acceleration = name == "inverse_dynamics";
+      loops = inverse_dynamics_loops(spec.result, velocity, acceleration, name != "coriolis");
+      ops = tree_inverse_dynamics_ops(tm);
+      if (velocity) own.emplace_back("qd");
+      if (acceleration) own.emplace_back("qdd");
+    } else if (name == "mass_matrix" || name == "kane_a") {
+      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      loops = mass_matrix_loops(spec.result);
+      ops = tree_mass_matrix_ops(tm);
+    } else if (name == "forward_dynamics" || (name == "forward_dynamics_derivatives" &&
+                                              spec.template_file == "forward_dynamics_derivatives_loop.in")) {
+      if (!use_tree_loop(choice, model, program, extra_values(spec))) continue;
+      if (name == "forward_dynamics" && spec.template_file != "forward_dynamics_loop.in") {
+        // the unrolled factorisation becomes the loops of forward_dynamics_loop.in
+        const CoordinateTree& tree = tm.tree;
+        spec.brief = spec.brief.substr(0, spec.brief.rfind("unrolled.")) + "as loops over the tree.";
+        spec.values.clear();
+        spec.template_file = "forward_dynamics_loop.in";
+        spec.template_values = {{"COORDINATES", int_list(tree.coordinate)},
+                                {"ROW_STARTS", int_list(tree.row_start)},
+                                {"ROWS", int_list(tree.row)},
+                                {"PACKED", std::to_string(tree.row.size())}};
+        spec.template_inputs = {"tau"};
+        spec.template_ops = ltdl_loop_ops(tree);
+      }
+      fill_forward_dynamics(spec, links(), tm);
+      spec.template_inputs.emplace_back("qd");
+      used = true;
+      continue;
+    } else {
+      continue;
+    }
+    spec.brief += kLoopsNote;
+    spec.values.clear();
+    spec.extra = links();
+    spec.template_file = "tree_function.in";
+    spec.template_values = {{"LOOPS", loops}};
+    spec.template_inputs = own;
+    spec.template_ops = ops;
+    used = true;
+  }
+  return used;
+}
+
+}  // namespace mbgen
