@@ -12,6 +12,23 @@
 
 namespace mbgen {
 
+namespace {
+
+// the tree position of each body's link (the nearest joint coordinate above it), -1 where welded to the root
+std::vector<int> body_links(const Model& model, const CoordinateTree& tree) {
+  std::vector<int> position(tree.coordinate.size());
+  for (std::size_t i = 0; i < tree.coordinate.size(); ++i)
+    position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
+  std::vector<int> link(model.bodies.size(), -1);
+  for (const Joint& joint : model.joints)
+    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
+                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
+                                                      : link[static_cast<std::size_t>(joint.parent)];
+  return link;
+}
+
+}  // namespace
+
 long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values) {
   const auto entries = std::count_if(values.begin(), values.end(), [](const GiNaC::ex& e) { return !e.is_zero(); });
   return count_flops(program, values) + 5 * static_cast<long>(entries);
@@ -41,13 +58,7 @@ std::vector<Output> world_link_inputs(const SymModel& sm, const TreeLoopModel& t
   const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
   const WorldInertia own = body_inertia_world(sm, kin, program);
   const std::size_t n = tree.coordinate.size();
-  std::vector<int> position(n);
-  for (std::size_t i = 0; i < n; ++i) position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
-  std::vector<int> link(model.bodies.size(), -1);
-  for (const Joint& joint : model.joints)
-    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
-                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
-                                                      : link[static_cast<std::size_t>(joint.parent)];
+  const std::vector<int> link = body_links(model, tree);
   std::vector<GiNaC::ex> mass(n, 0);
   std::vector<sym::Vec3> moment(n, sym::zero3());
   std::vector<sym::Mat3> inertia(n, {sym::zero3(), sym::zero3(), sym::zero3()});
@@ -177,6 +188,50 @@ void fill_forward_dynamics(FunctionSpec& spec, const std::vector<Output>& inputs
   spec.brief += "\n/// M and V + G by the loops over the tree of model_info.hpp (detail::tree_*).";
 }
 
+// inverse_dynamics_from_parameters: the moving bodies' world poses straight-line, their
+// parameters moved to the world origin at run time (tree_add_body: 89 mul, 75 add each),
+// then the recursion
+void parameter_loops(FunctionSpec& spec, const SymModel& sm, const TreeLoopModel& tm, const std::vector<Output>& links,
+                     Program& program) {
+  const Model& model = sm.model();
+  const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
+  const std::vector<int> link = body_links(model, tm.tree);
+  std::vector<int> moving_link;
+  spec.extra.clear();
+  for (const Output& o : links)  // the joints' axes and origins, not the model's inertias
+    if (o.lvalue.rfind("links.axis", 0) == 0 || o.lvalue.rfind("links.origin", 0) == 0) spec.extra.push_back(o);
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (link[b] < 0 || b == 0) continue;  // the root and what is welded to it do not move
+    const std::size_t k = moving_link.size();
+    moving_link.push_back(link[b]);
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c)
+        if (!kin.pose[b].rotation[r][c].is_zero())
+          spec.extra.push_back({fmt::format("rotation[{}]({}, {})", k, r, c), kin.pose[b].rotation[r][c]});
+      if (!kin.pose[b].origin[r].is_zero())
+        spec.extra.push_back({fmt::format("position({}, {})", r, k), kin.pose[b].origin[r]});
+    }
+  }
+  const auto bodies = static_cast<long>(moving_link.size());
+  spec.template_values = {
+      {"LINKS",
+       "  detail::TreeLinks<S> links;\n"
+       "  std::array<Eigen::Matrix<S, 3, 3>, kMovingBodyCount> rotation;\n"
+       "  for (Eigen::Matrix<S, 3, 3>& r : rotation) r.setZero();\n"
+       "  Eigen::Matrix<S, 3, kMovingBodyCount> position = Eigen::Matrix<S, 3, kMovingBodyCount>::Zero();\n"},
+      {"LOOPS",
+       fmt::format("  // the links of the moving bodies (kMovingBodies), by tree position\n"
+                   "  static constexpr int kLink[kMovingBodyCount] = {{{}}};\n"
+                   "  for (int k = 0; k < kMovingBodyCount; ++k)\n"
+                   "    detail::tree_add_body<S>(links, kLink[k], rotation[k], position.col(k), pi, 10 * k);\n",
+                   int_list(moving_link)) +
+           inverse_dynamics_loops(spec.result, true, true, true)}};
+  spec.template_inputs = {"qd", "qdd", "pi"};
+  spec.template_ops = tree_inverse_dynamics_ops(tm);
+  spec.template_ops.muls += 89 * bodies;
+  spec.template_ops.adds += 75 * bodies;
+}
+
 std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {
   std::vector<GiNaC::ex> v = spec.values;
   for (const Output& o : spec.extra) v.push_back(o.value);
@@ -194,7 +249,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
     if (inputs.empty()) inputs = world_link_inputs(sm, tm, program, "links.");
     return inputs;
   };
-  bool used = false;
+  bool used = false, directional = false;
   for (FunctionSpec& spec : specs) {
     const std::string& name = spec.name;
     std::string loops;
@@ -211,6 +266,37 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
       if (!use_tree_loop(choice, model, program, spec.values)) continue;
       loops = mass_matrix_loops(spec.result);
       ops = tree_mass_matrix_ops(tm);
+    } else if (name == "inverse_dynamics_from_parameters") {
+      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      spec.brief += kLoopsNote;
+      spec.values.clear();
+      spec.template_file = "tree_function.in";
+      parameter_loops(spec, sm, tm, links(), program);
+      used = true;
+      continue;
+    } else if (name == "inverse_dynamics_directional") {
+      // with the partials as loops: their product with the direction (n^2 mul, n (n - 1) add each)
+      const auto idd = std::find_if(specs.begin(), specs.end(),
+                                    [](const FunctionSpec& s) { return s.name == "inverse_dynamics_derivatives"; });
+      if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in" ||
+          !use_tree_loop(choice, model, program, spec.values))
+        continue;
+      const auto n = static_cast<long>(tm.tree.parent.size());
+      spec.brief += "\n/// As the product of inverse_dynamics_derivatives (loops over the tree) with the direction.";
+      spec.values.clear();
+      spec.template_file = "tree_function.in";
+      spec.template_values = {
+          {"LINKS", ""},
+          {"LOOPS", fmt::format("  const auto partials = inverse_dynamics_derivatives(q, qd, qdd{});\n"
+                                "  {} = partials.dtau_dq * dq.template cast<S>() + partials.dtau_dqd * dqd.template cast<S>();\n",
+                                sm.mode() == ParamMode::kSymbolic ? ", p" : "", spec.result)}};
+      spec.template_inputs = {"q", "qd", "qdd", "dq", "dqd", "p"};
+      spec.template_ops = {};
+      spec.template_ops.muls = 2 * n * n;
+      spec.template_ops.adds = 2 * n * (n - 1) + n;
+      spec.calls = {{"inverse_dynamics_derivatives", 1}};
+      directional = true;
+      continue;
     } else if (name == "forward_dynamics" || (name == "forward_dynamics_derivatives" &&
                                               spec.template_file == "forward_dynamics_derivatives_loop.in")) {
       if (!use_tree_loop(choice, model, program, extra_values(spec))) continue;
@@ -238,10 +324,19 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
     spec.values.clear();
     spec.extra = links();
     spec.template_file = "tree_function.in";
-    spec.template_values = {{"LOOPS", loops}};
+    spec.template_values = {{"LINKS", "  detail::TreeLinks<S> links;\n"}, {"LOOPS", loops}};
     spec.template_inputs = own;
     spec.template_ops = ops;
     used = true;
+  }
+  if (directional) {  // it calls inverse_dynamics_derivatives: emitted after it
+    const auto at = [&specs](const char* name) {
+      return std::find_if(specs.begin(), specs.end(), [name](const FunctionSpec& s) { return s.name == name; });
+    };
+    const auto from = at("inverse_dynamics_directional");
+    FunctionSpec moved = std::move(*from);
+    specs.erase(from);
+    specs.insert(at("inverse_dynamics_derivatives") + 1, std::move(moved));
   }
   return used;
 }
