@@ -88,12 +88,14 @@ foreach(n 5 6 7)
 endforeach()
 mbgen_add_model(mbgen_tree7_sym MODEL models/random_tree7.urdf NAME tree7_sym PARAMS symbolic)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym)
-# and with every derivative function as loops (--derivatives loop), as large trees get
-# them by default: generated_derivatives_loop_test
-mbgen_add_model(mbgen_tree7_loop MODEL models/random_tree7.urdf NAME tree7_loop DERIVATIVES loop)
+# and with every derivative function and every function of --dynamics as loops over the
+# tree, as large trees get them by default: generated_derivatives_loop_test (the derivatives
+# against differences and AutoDiff of these loops) and generated_tree_loops_test (the loops
+# against tree7 and tree7_sym)
+mbgen_add_model(mbgen_tree7_loop MODEL models/random_tree7.urdf NAME tree7_loop DERIVATIVES loop DYNAMICS loop)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_loop)
 mbgen_add_model(mbgen_tree7_sym_loop MODEL models/random_tree7.urdf NAME tree7_sym_loop PARAMS symbolic
-  DERIVATIVES loop)
+  DERIVATIVES loop DYNAMICS loop)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym_loop)
 # These instantiate the large emitted derivative functions for many models, in double and
 # with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
