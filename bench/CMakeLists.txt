@@ -67,7 +67,12 @@ endif()
 # A random 3D tree of 44 dof (Talos' size; random-urdf.py, command in the file): the large-tree
 # speed of the default forms against MuJoCo (KDL times its inverse dynamics only: not a chain).
 mbgen_add_model(mbgen_bench_tree44 MODEL models/tree44.urdf NAME tree44)
+# A humanoid of the same size written as vendors write them (make_humanoid_urdf.py: axes along
+# x, y or z, most frames only translated, rpy 1.5708 for pi/2), as given and with --snap-angles.
+mbgen_add_model(mbgen_bench_humanoid44 MODEL models/humanoid44.urdf NAME humanoid44)
+mbgen_add_model(mbgen_bench_humanoid44_snap MODEL models/humanoid44.urdf NAME humanoid44_snap SNAP_ANGLES 1e-4)
 target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_models mbgen_bench_tree44
+  mbgen_bench_humanoid44 mbgen_bench_humanoid44_snap
   benchmark::benchmark ${orocos_kdl_LIBRARIES} ${MUJOCO_LIBRARY} mbgen_warnings)
 
 # The emitted derivatives against central differences, AutoDiff and MuJoCo's

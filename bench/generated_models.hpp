@@ -13,6 +13,8 @@
 #include "chinup14_sym.hpp"
 #include "leg3.hpp"
 #include "tree44.hpp"
+#include "humanoid44.hpp"
+#include "humanoid44_snap.hpp"
 
 #include <Eigen/Core>
 
@@ -45,6 +47,8 @@ MBGEN_BENCH_NUMERIC_MODEL(chain8);
 MBGEN_BENCH_NUMERIC_MODEL(chain16);
 MBGEN_BENCH_NUMERIC_MODEL(chain32);
 MBGEN_BENCH_NUMERIC_MODEL(tree44);
+MBGEN_BENCH_NUMERIC_MODEL(humanoid44);
+MBGEN_BENCH_NUMERIC_MODEL(humanoid44_snap);
 
 #undef MBGEN_BENCH_NUMERIC_MODEL
 

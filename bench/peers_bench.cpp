@@ -1,6 +1,7 @@
 // mbgen's generated dynamics against real peers in one process: Orocos KDL
 // (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), on the shipped
-// models, planar chains and a random 3D tree of 44 dof (bench/models/tree44.urdf), plus
+// models, planar chains, a random 3D tree of 44 dof (bench/models/tree44.urdf) and a humanoid
+// of 44 written as vendors write them (bench/models/humanoid44.urdf, also with --snap-angles), plus
 // mbgen's own numeric RNEA when runtime/mbgen/rnea.hpp exists. Same bodies
 // (built from the same mbgen::Model), same seeded random states, and before
 // any timing a cross-check that every implementation computes the same tau, M,
@@ -344,6 +345,9 @@ void register_all() {
   add_model<Generated_chain16>("chain16", "mbgen", peers_for(chains + "/chain16.urdf"), true);
   add_model<Generated_chain32>("chain32", "mbgen", peers_for(chains + "/chain32.urdf"), true);
   add_model<Generated_tree44>("tree44", "mbgen", peers_for(src + "/bench/models/tree44.urdf"), true);
+  Peers& humanoid = peers_for(src + "/bench/models/humanoid44.urdf");
+  add_model<Generated_humanoid44>("humanoid44", "mbgen", humanoid, true);
+  add_model<Generated_humanoid44_snap>("humanoid44", "mbgen_snap", humanoid, false);
 }
 
 bool report_agreement() {

@@ -25,7 +25,7 @@ QUANTITIES = [("ID", "inverse dynamics tau(q, qd, qdd)"), ("M", "mass matrix M(q
 PARTS = [("TRIG/%s/sincos", "sin and cos of every hinge"),
          ("TRIG/%s/eigen_array", "the same with Eigen array sin, cos (no heap)"), ("SOLVE/%s/ldlt", "Eigen::LDLT factor + solve of M"),
          ("SOLVE/%s/llt", "Eigen::LLT factor + solve of M")]
-MODELS = ["leg3", "arm3d", "chinup14", "chain2", "chain4", "chain8", "chain16", "chain32", "tree44"]
+MODELS = ["leg3", "arm3d", "chinup14", "chain2", "chain4", "chain8", "chain16", "chain32", "tree44", "humanoid44"]
 PEERS = [("kdl", "KDL"), ("kdl_id_columns", "KDL n x ID"), ("mujoco", "MuJoCo full"),
          ("mujoco_rne", "MuJoCo kin+RNE"), ("rnea", "numeric RNEA")]
 
@@ -73,7 +73,8 @@ def ratio_tables(out, times, variant):
         peers = [p for p in PEERS if any("%s/%s/%s" % (q, m, p[0]) in times for m in MODELS)]
         head = "| model | mbgen ns (cv) | " + " | ".join("%s ns (cv) | ratio / speed-up" % p[1] for p in peers) + " |"
         for m in MODELS:
-            for impl, label in (("mbgen", ""), ("mbgen_sym", " (params symbolic)"), ("mbgen_sleef", " (SLEEF sin/cos)")):
+            for impl, label in (("mbgen", ""), ("mbgen_sym", " (params symbolic)"), ("mbgen_sleef", " (SLEEF sin/cos)"),
+                                ("mbgen_snap", " (--snap-angles 1e-4)")):
                 mine = times.get("%s/%s/%s" % (q, m, impl))
                 if not mine:
                     continue
@@ -259,6 +260,17 @@ def targets(out, r, variants):
                 worst = min(p[0] / mine[0] for p in peers)
                 out.append("| [%s] stretch: chinup14 %s >= 10x every peer (%s) | smallest speed-up %.1fx | %s |" % (
                     v, q, label, worst, "yes" if worst >= 10 else "**no**"))
+        # issue 18: large trees against MuJoCo's full pipeline (mj_inverse, CRB + fullM, mj_forward)
+        for m in ("tree44", "humanoid44"):
+            for impl in ("mbgen", "mbgen_snap"):
+                for q, goal in (("ID", 10), ("M", 5), ("FD", 5)):
+                    a, b = t.get("%s/%s/%s" % (q, m, impl)), t.get("%s/%s/mujoco" % (q, m))
+                    if not a or not b:
+                        continue
+                    x = b[0] / a[0]
+                    out.append("| [%s] %s%s %s >= %dx MuJoCo full pipeline | %.1fx (%.2f vs %.2f us) | %s |" % (
+                        v, m, " (--snap-angles)" if impl == "mbgen_snap" else "", q, goal, x, a[0] / 1e3, b[0] / 1e3,
+                        "yes" if x >= goal else "**no**"))
     chains = sorted((row for row in g["generate"] if row["kind"] == "planar chain"), key=lambda x: x["dof"])
     worst = max(flops(c["ops"]["inverse_dynamics"]) / c["dof"] for c in chains)
     out.append("| emitted ID <= 40 flops/dof, planar chains | max %.1f (trig not counted) | %s |" % (worst, "yes" if worst <= 40 else "**no**"))
