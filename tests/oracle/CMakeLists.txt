@@ -48,6 +48,31 @@ foreach(c IN LISTS cases)
   string(APPEND includes "#include \"${id}.hpp\"\n")
   string(APPEND inc "MBGEN_ORACLE_CASE(${id}, \"${models}/${id}\")\n")
 endforeach()
+# A large tree whose functions are all loops over the tree (--dynamics loop, as trees of
+# this size get M, Kane's a and the forward dynamics by default)
+add_custom_command(OUTPUT ${models}/r7.urdf ${models}/r7.states.txt
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${models}
+  COMMAND ${Python3_EXECUTABLE} ${tools}/random-urdf.py --seed 7 --dof 40 --branches 6 --prismatic-fraction 0.1
+          --fixed-fraction 0.1 --shuffle --out ${models}/r7.urdf --states 20
+  DEPENDS ${tools}/random-urdf.py VERBATIM)
+add_custom_command(OUTPUT ${gen}/r7.hpp
+  COMMAND $<TARGET_FILE:mbgen_generator> generate ${models}/r7.urdf --out ${gen} --name r7 --dynamics loop
+          --derivatives loop
+  DEPENDS mbgen_generator ${models}/r7.urdf VERBATIM)
+list(APPEND headers ${gen}/r7.hpp)
+string(APPEND includes "#include \"r7.hpp\"\n")
+string(APPEND inc "MBGEN_ORACLE_CASE(r7, \"${models}/r7\")\n")
+# Mimic joints: the reduced system against MuJoCo's full model (which ignores <mimic>)
+# projected with the mimic Jacobian, at states the test writes
+foreach(id mimic_chain mimic_hand)
+  add_custom_command(OUTPUT ${gen}/oracle_${id}.hpp
+    COMMAND $<TARGET_FILE:mbgen_generator> generate ${PROJECT_SOURCE_DIR}/tests/models/${id}.urdf --out ${gen}
+            --name oracle_${id}
+    DEPENDS mbgen_generator ${PROJECT_SOURCE_DIR}/tests/models/${id}.urdf VERBATIM)
+  list(APPEND headers ${gen}/oracle_${id}.hpp)
+  string(APPEND includes "#include \"oracle_${id}.hpp\"\n")
+  string(APPEND inc "MBGEN_ORACLE_MIMIC_CASE(oracle_${id}, \"${PROJECT_SOURCE_DIR}/tests/models/${id}.urdf\")\n")
+endforeach()
 file(GENERATE OUTPUT ${gen}/oracle_headers.inc CONTENT "${includes}")
 file(GENERATE OUTPUT ${gen}/oracle_cases.inc CONTENT "${inc}")
 
