@@ -15,10 +15,11 @@
 # warning each, as long as the mass matrix stays positive definite; SNAP_ANGLES is
 # --snap-angles; DERIVATIVES is --derivatives: the derivative functions unrolled or
 # as loops, by their cost (auto) or as given; DYNAMICS is --dynamics, the same for M, V,
-# G, tau, bias, Kane's a and forward dynamics). SLEEF defines
-# MBGEN_USE_SLEEF for every target that links <target> and links SLEEF (Debian
-# libsleef-dev): the sin and cos of the joint angles are then computed four at a
-# time in code compiled with AVX2 (-mavx2, or -march=native on an AVX2 machine).
+# G, tau, bias, Kane's a, b and c, forward dynamics and the CoM and angular
+# Jacobians). SLEEF defines MBGEN_USE_SLEEF for every target that links <target>
+# and links SLEEF (Debian libsleef-dev): the sin and cos of the joint angles are
+# then computed four at a time in code compiled with AVX2 (-mavx2, or -march=native
+# on an AVX2 machine).
 # The macro changes the emitted inline functions, so every translation unit that
 # includes the headers must agree on it: set it on the target, as here.
 #

@@ -138,8 +138,9 @@ void add_generate_command(CLI::App& app, int& result) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
   cmd->add_option("--dynamics", opts->dynamics,
-                  "auto: M, V, G, inverse dynamics, bias, Kane's a and forward dynamics unrolled or, for a large tree "
-                  "(past 20000 operations + 5 per entry), as loops over the tree; unrolled or loop: that form for all")
+                  "auto: M, V, G, inverse dynamics, bias, Kane's a, b and c, forward dynamics and the CoM and angular "
+                  "Jacobians unrolled or, for a large tree (past 20000 operations + 5 per entry), as loops over the "
+                  "tree; unrolled or loop: that form for all")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");

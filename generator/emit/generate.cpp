@@ -265,7 +265,7 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   } else {
     values.emplace("RETURN_TYPE", returned);
     values.emplace("RESULT_TYPE", element);
-    if (spec.template_file.empty() || file == "tree_function.in")
+    if (spec.template_file.empty() || file == "tree_function.in" || file == "kane_tree.in")
       values.emplace("PRE", spec.pre);  // a template of its own states its own
   }
   OpCount ops = body.ops;
@@ -364,6 +364,9 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     });
     std::vector<std::string> extra{"tree_loops.in", "tree_function.in"};
     if (converted_fd) extra.emplace_back("forward_dynamics_loop.in");
+    for (const char* t : {"jacobians_tree.in", "kane_tree.in"})
+      if (std::any_of(specs.begin(), specs.end(), [&](const FunctionSpec& s) { return s.template_file == t; }))
+        extra.emplace_back(t);
     for (const std::string& t : extra) hashed += t + '\0' + tpl[t] + '\0';
   }
   const std::string hash = sha256_hex(hashed);
@@ -511,7 +514,7 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
     hashed += t + '\0' + tpl[t] + '\0';
   }
   // the large-tree forms' templates, hashed after these where a function uses them (emit_all)
-  for (const char* t : {"tree_loops.in", "tree_function.in", "forward_dynamics_loop.in"})
+  for (const char* t : {"tree_loops.in", "tree_function.in", "forward_dynamics_loop.in", "jacobians_tree.in", "kane_tree.in"})
     if (!tpl.count(t)) tpl[t] = read_text_file(options.template_dir / t);
 
   // one Program for all derivations: hash-consing shares the joint frames and

@@ -3,6 +3,7 @@
 #include "joint_frames.hpp"
 #include "kinematics.hpp"
 #include "templates.hpp"
+#include "tree_loops_kane.hpp"
 
 #include <fmt/format.h>
 
@@ -129,7 +130,8 @@ std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_t
                         {"REVOLUTE", flags},
                         {"ROW_STARTS", int_list(tm.tree.row_start)},
                         {"ROWS", int_list(tm.tree.row)},
-                        {"ROOT_ACCELERATION", root_acceleration}},
+                        {"ROOT_ACCELERATION", root_acceleration},
+                        {"BODY_LINKS", int_list(body_link_positions(sm.model(), tm.tree))}},
                        "tree_loops.in");
 }
 
@@ -195,7 +197,12 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
     return inputs;
   };
   bool used = false;
+  KaneTreeLoops kane(sm, tm, program);  // the Jacobians and Kane's b and c (tree_loops_kane.cpp)
   for (FunctionSpec& spec : specs) {
+    if (kane.apply(spec, choice)) {
+      used = true;
+      continue;
+    }
     const std::string& name = spec.name;
     std::string loops;
     OpCount ops;

@@ -75,7 +75,8 @@ std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_t
 
 /// Replaces the specs that have a loop form by it where `choice` says so (mass_matrix,
 /// kane_a, inverse_dynamics, bias, coriolis, gravity, forward_dynamics and the loop
-/// forward_dynamics_derivatives' inputs). \return whether any spec uses the block of
+/// forward_dynamics_derivatives' inputs; com_jacobians, angular_jacobians, kane_b and
+/// kane_c by tree_loops_kane.hpp). \return whether any spec uses the block of
 /// tree_loops_block (model_info.hpp must then hold it)
 bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Program& program, LoopChoice choice);
 

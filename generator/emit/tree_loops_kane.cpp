@@ -1,0 +1,170 @@
+#include "tree_loops_kane.hpp"
+
+#include "joint_frames.hpp"
+#include "kane.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace mbgen {
+
+std::vector<int> body_link_positions(const Model& model, const CoordinateTree& tree) {
+  std::vector<int> position(tree.coordinate.size());
+  for (std::size_t i = 0; i < tree.coordinate.size(); ++i)
+    position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
+  // parents come before their children in joint order
+  std::vector<int> link(model.bodies.size(), -1);
+  for (const Joint& joint : model.joints)
+    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
+                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
+                                                      : link[static_cast<std::size_t>(joint.parent)];
+  return link;
+}
+
+namespace {
+
+// the tree positions on the path from `link` to the root, the link first
+std::vector<int> path_positions(const CoordinateTree& tree, int link) {
+  std::vector<int> path;
+  for (int i = link; i >= 0; i = tree.parent[static_cast<std::size_t>(i)]) path.push_back(i);
+  return path;
+}
+
+long hinges_on(const TreeLoopModel& tm, const std::vector<int>& path) {
+  return static_cast<long>(
+      std::count_if(path.begin(), path.end(), [&tm](int i) { return tm.revolute[static_cast<std::size_t>(i)]; }));
+}
+
+}  // namespace
+
+OpCount tree_com_jacobians_ops(const TreeLoopModel& tm, const std::vector<int>& link) {
+  OpCount ops;
+  for (const int l : link) {
+    const long hinges = hinges_on(tm, path_positions(tm.tree, l));
+    ops.muls += 6 * hinges;
+    ops.adds += 6 * hinges;
+  }
+  return ops;
+}
+
+// per position Sd = V_p x S 18 mul 12 add, V 6 and 6; per moving body v_k 6 and 6; per
+// hinge on its path m V 9 mul 6 add, Vd 12 and 12, I Sd_w 9 and 6, per slide m V 3 mul;
+// per ordered pair on the path m V . Vd 3 mul 2 add, with two hinges S_w . I Sd_w 3 mul
+// 3 add more, and 1 add into b
+OpCount tree_kane_b_ops(const TreeLoopModel& tm, const std::vector<int>& link) {
+  const auto n = static_cast<long>(tm.tree.parent.size());
+  OpCount ops = tree_motion_ops(tm);
+  ops.muls += 24 * n;
+  ops.adds += 18 * n;
+  for (const int l : link) {
+    if (l < 0) continue;
+    const std::vector<int> path = path_positions(tm.tree, l);
+    const long length = static_cast<long>(path.size()), hinges = hinges_on(tm, path);
+    const long pairs = length * length, hinge_pairs = hinges * hinges;
+    ops.muls += 6 + 30 * hinges + 3 * (length - hinges) + 3 * pairs + 3 * hinge_pairs;
+    ops.adds += 6 + 24 * hinges + 3 * pairs + 3 * hinge_pairs;
+  }
+  return ops;
+}
+
+// per hinge omega = omega_p + e qd 3 mul 3 add; per moving body and hinge on its path
+// omega_k x (I_k e) 15 mul 9 add; per ordered pair of those hinges e . that 3 mul 2 add
+// and 1 add into c
+OpCount tree_kane_c_ops(const TreeLoopModel& tm, const std::vector<int>& link) {
+  const long all_hinges = static_cast<long>(std::count(tm.revolute.begin(), tm.revolute.end(), true));
+  OpCount ops;
+  ops.muls = 3 * all_hinges;
+  ops.adds = 3 * all_hinges;
+  for (const int l : link) {
+    if (l < 0) continue;
+    const long hinges = hinges_on(tm, path_positions(tm.tree, l));
+    ops.muls += 15 * hinges + 3 * hinges * hinges;
+    ops.adds += 9 * hinges + 3 * hinges * hinges;
+  }
+  return ops;
+}
+
+KaneTreeLoops::KaneTreeLoops(const SymModel& sm, const TreeLoopModel& tm, Program& program)
+    : sm_(sm), tm_(tm), program_(program), link_(body_link_positions(sm.model(), tm.tree)) {}
+
+std::vector<Output> KaneTreeLoops::inputs(const Inputs& which) {
+  const Model& model = sm_.model();
+  if (!kin_) kin_ = derive_kinematics(sm_, joint_frames(sm_, program_), program_, KinematicsOrder::kPose);
+  const Kinematics& kin = *kin_;
+  std::vector<Output> out;
+  const auto add = [&out](const std::string& lvalue, const GiNaC::ex& value) {
+    if (!value.is_zero()) out.push_back({lvalue, value});
+  };
+  for (std::size_t i = 0; i < tm_.tree.coordinate.size(); ++i) {
+    const auto joint = static_cast<std::size_t>(model.coordinates[static_cast<std::size_t>(tm_.tree.coordinate[i])]);
+    const auto child = static_cast<std::size_t>(model.joints[joint].child);
+    const bool hinge = tm_.revolute[i];
+    for (std::size_t r = 0; r < 3; ++r) {
+      if (hinge || which.slide_axes) add(fmt::format("links.axis({}, {})", r, i), kin.joint_axis[joint][r]);
+      if (hinge && which.origins) add(fmt::format("links.origin({}, {})", r, i), kin.pose[child].origin[r]);
+    }
+  }
+  constexpr std::size_t kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    if (link_[b] < 0) continue;  // welded to the root
+    if (which.mass) add(fmt::format("bodies.mass[{}]", b), sm_.bodies[b].mass);
+    for (std::size_t r = 0; r < 3 && which.com; ++r) add(fmt::format("bodies.com({}, {})", r, b), kin.pose[b].com[r]);
+    if (!which.inertia) continue;
+    // kane_equations' world inertia about the centre of mass, shared with it
+    const sym::Mat3 inertia = world_inertia(kin.pose[b].rotation, sm_.bodies[b].inertia, program_);
+    for (std::size_t e = 0; e < 6; ++e) add(fmt::format("bodies.inertia({}, {})", e, b), inertia[kRow[e]][kCol[e]]);
+  }
+  return out;
+}
+
+bool KaneTreeLoops::apply(FunctionSpec& spec, LoopChoice choice) {
+  const std::string& name = spec.name;
+  const bool com = name == "com_jacobians", kane_b = name == "kane_b";
+  if (!com && name != "angular_jacobians" && !kane_b && name != "kane_c") return false;
+  if (!use_tree_loop(choice, sm_.model(), program_, spec.values)) return false;
+  const std::string& r = spec.result;
+  if (com || name == "angular_jacobians") {
+    spec.template_file = "jacobians_tree.in";
+    spec.extra = inputs({com, com, com, false, false});
+    spec.template_values = {
+        {"LOCALS", com ? "  detail::TreeBodies<S> bodies;\n" : ""},
+        {"LOOPS",
+         com ? fmt::format(
+                   "  // per body, the column of each coordinate on its path: a hinge's e x (x - o), a slide's e\n"
+                   "  for (int k = 0; k < kBodies; ++k) {{\n"
+                   "    const Eigen::Matrix<S, 3, 1> x = bodies.com.col(k);\n"
+                   "    for (int i = detail::kTreeBodyLink[k]; i >= 0; i = detail::kTreeParent[i])\n"
+                   "      {0}[k].col(detail::kTreeCoordinate[i]) =\n"
+                   "          detail::kTreeRevolute[i] ? detail::tree_cross<S>(links.axis.col(i), x - links.origin.col(i))\n"
+                   "                                   : Eigen::Matrix<S, 3, 1>(links.axis.col(i));\n"
+                   "  }}\n",
+                   r)
+             : fmt::format(
+                   "  // per body, the axis of each hinge on its path\n"
+                   "  for (int k = 0; k < kBodies; ++k)\n"
+                   "    for (int i = detail::kTreeBodyLink[k]; i >= 0; i = detail::kTreeParent[i])\n"
+                   "      if (detail::kTreeRevolute[i]) {0}[k].col(detail::kTreeCoordinate[i]) = links.axis.col(i);\n",
+                   r)}};
+    spec.template_inputs = {};
+    spec.template_ops = com ? tree_com_jacobians_ops(tm_, link_) : OpCount{};
+    spec.brief += com ? "\n/// As loops over the tree (model_info.hpp, detail::kTree*): the joints' world axes and origins"
+                        "\n/// and the bodies' world centres of mass straight-line."
+                      : "\n/// As loops over the tree (model_info.hpp, detail::kTree*): the hinges' world axes straight-line.";
+  } else {
+    spec.template_file = "kane_tree.in";
+    spec.extra = inputs({kane_b, kane_b, kane_b, kane_b, true});
+    spec.template_values = {
+        {"LOOPS", fmt::format("  {} = detail::tree_{}<S>(links, bodies, qd.template cast<S>());\n", r, name)}};
+    spec.template_inputs = {"qd"};
+    spec.template_ops = kane_b ? tree_kane_b_ops(tm_, link_) : tree_kane_c_ops(tm_, link_);
+    spec.brief += fmt::format(
+        "\n/// As loops over the tree (model_info.hpp, detail::tree_{}): the joints' world axes{} and the"
+        "\n/// bodies' world {}straight-line, the velocities and the sums over the bodies numeric.",
+        name, kane_b ? " and origins" : "", kane_b ? "masses, centres of mass and inertias about them " : "inertias ");
+  }
+  spec.values.clear();
+  return true;
+}
+
+}  // namespace mbgen
