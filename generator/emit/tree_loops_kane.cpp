@@ -48,39 +48,50 @@ OpCount tree_com_jacobians_ops(const TreeLoopModel& tm, const std::vector<int>& 
   return ops;
 }
 
-// per position Sd = V_p x S 18 mul 12 add, V 6 and 6; per moving body v_k 6 and 6; per
-// hinge on its path m V 9 mul 6 add, Vd 12 and 12, I Sd_w 9 and 6, per slide m V 3 mul;
-// per ordered pair on the path m V . Vd 3 mul 2 add, with two hinges S_w . I Sd_w 3 mul
-// 3 add more, and 1 add into b
+// per position Sd = V_p x S 18 mul 12 add and V 6 and 6; per moving body v_k 6 and 6,
+// m x 3 mul, m x.x 4 mul 2 add, its moments into its link's: m 1 add, h 3, m v 3 mul 3 add,
+// Y 9 and 9, Theta 6 mul 15 add; 22 adds per subtree sum into a parent; per hinge tr Y 2 add,
+// u 15 mul 12 add, w 9 and 6, beta 18 and 15, mu 27 and 24, nu 15 and 12; per slide u, beta
+// and mu 6 mul 3 add each, w and nu 3 mul each; per position i and j = i or above it:
+// b_ij 9 mul 8 add (j a hinge) or 3 mul 2 add (a slide), and for j != i b_ji 6 mul 5 add
+// (a hinge) or 3 mul 2 add (a slide)
 OpCount tree_kane_b_ops(const TreeLoopModel& tm, const std::vector<int>& link) {
-  const auto n = static_cast<long>(tm.tree.parent.size());
+  const CoordinateTree& tree = tm.tree;
+  const auto n = static_cast<long>(tree.parent.size());
+  const long hinges = static_cast<long>(std::count(tm.revolute.begin(), tm.revolute.end(), true));
+  const long moving = static_cast<long>(std::count_if(link.begin(), link.end(), [](int l) { return l >= 0; }));
+  const long non_roots = static_cast<long>(std::count_if(tree.parent.begin(), tree.parent.end(), [](int p) { return p >= 0; }));
   OpCount ops = tree_motion_ops(tm);
-  ops.muls += 24 * n;
-  ops.adds += 18 * n;
-  for (const int l : link) {
-    if (l < 0) continue;
-    const std::vector<int> path = path_positions(tm.tree, l);
-    const long length = static_cast<long>(path.size()), hinges = hinges_on(tm, path);
-    const long pairs = length * length, hinge_pairs = hinges * hinges;
-    ops.muls += 6 + 30 * hinges + 3 * (length - hinges) + 3 * pairs + 3 * hinge_pairs;
-    ops.adds += 6 + 24 * hinges + 3 * pairs + 3 * hinge_pairs;
-  }
+  ops.muls += 24 * n + 31 * moving + 84 * hinges + 24 * (n - hinges);
+  ops.adds += 18 * n + 39 * moving + 22 * non_roots + 71 * hinges + 9 * (n - hinges);
+  for (std::size_t i = 0; i < tree.parent.size(); ++i)
+    for (const int j : path_positions(tree, static_cast<int>(i))) {
+      const bool hinge = tm.revolute[static_cast<std::size_t>(j)], diagonal = j == static_cast<int>(i);
+      ops.muls += (hinge ? 9 : 3) + (diagonal ? 0 : hinge ? 6 : 3);
+      ops.adds += (hinge ? 8 : 2) + (diagonal ? 0 : hinge ? 5 : 2);
+    }
   return ops;
 }
 
-// per hinge omega = omega_p + e qd 3 mul 3 add; per moving body and hinge on its path
-// omega_k x (I_k e) 15 mul 9 add; per ordered pair of those hinges e . that 3 mul 2 add
-// and 1 add into c
+// per hinge omega = omega_p + e qd 3 mul 3 add; per moving body [omega x] I into its link's
+// 18 mul 18 add; 9 adds per subtree sum into a parent; per hinge G e and G^T e 18 mul 12 add,
+// and per hinge j = i or above it c_ij 3 mul 2 add, for j != i c_ji 3 and 2 more
 OpCount tree_kane_c_ops(const TreeLoopModel& tm, const std::vector<int>& link) {
-  const long all_hinges = static_cast<long>(std::count(tm.revolute.begin(), tm.revolute.end(), true));
+  const CoordinateTree& tree = tm.tree;
+  const long hinges = static_cast<long>(std::count(tm.revolute.begin(), tm.revolute.end(), true));
+  const long moving = static_cast<long>(std::count_if(link.begin(), link.end(), [](int l) { return l >= 0; }));
+  const long non_roots = static_cast<long>(std::count_if(tree.parent.begin(), tree.parent.end(), [](int p) { return p >= 0; }));
   OpCount ops;
-  ops.muls = 3 * all_hinges;
-  ops.adds = 3 * all_hinges;
-  for (const int l : link) {
-    if (l < 0) continue;
-    const long hinges = hinges_on(tm, path_positions(tm.tree, l));
-    ops.muls += 15 * hinges + 3 * hinges * hinges;
-    ops.adds += 9 * hinges + 3 * hinges * hinges;
+  ops.muls = 3 * hinges + 18 * moving + 18 * hinges;
+  ops.adds = 3 * hinges + 18 * moving + 9 * non_roots + 12 * hinges;
+  for (std::size_t i = 0; i < tree.parent.size(); ++i) {
+    if (!tm.revolute[i]) continue;
+    for (const int j : path_positions(tree, static_cast<int>(i))) {
+      if (!tm.revolute[static_cast<std::size_t>(j)]) continue;
+      const long entries = j == static_cast<int>(i) ? 1 : 2;
+      ops.muls += 3 * entries;
+      ops.adds += 2 * entries;
+    }
   }
   return ops;
 }
@@ -160,7 +171,7 @@ bool KaneTreeLoops::apply(FunctionSpec& spec, LoopChoice choice) {
     spec.template_ops = kane_b ? tree_kane_b_ops(tm_, link_) : tree_kane_c_ops(tm_, link_);
     spec.brief += fmt::format(
         "\n/// As loops over the tree (model_info.hpp, detail::tree_{}): the joints' world axes{} and the"
-        "\n/// bodies' world {}straight-line, the velocities and the sums over the bodies numeric.",
+        "\n/// bodies' world {}straight-line, the velocities and the subtrees' moments numeric.",
         name, kane_b ? " and origins" : "", kane_b ? "masses, centres of mass and inertias about them " : "inertias ");
   }
   spec.values.clear();
