@@ -120,7 +120,8 @@ std::vector<Output> KaneTreeLoops::inputs(const Inputs& which) {
   for (std::size_t b = 1; b < model.bodies.size(); ++b) {
     if (link_[b] < 0) continue;  // welded to the root
     if (which.mass) add(fmt::format("bodies.mass[{}]", b), sm_.bodies[b].mass);
-    for (std::size_t r = 0; r < 3 && which.com; ++r) add(fmt::format("bodies.com({}, {})", r, b), kin.pose[b].com[r]);
+    if (which.com)
+      for (std::size_t r = 0; r < 3; ++r) add(fmt::format("bodies.com({}, {})", r, b), kin.pose[b].com[r]);
     if (!which.inertia) continue;
     // kane_equations' world inertia about the centre of mass, shared with it
     const sym::Mat3 inertia = world_inertia(kin.pose[b].rotation, sm_.bodies[b].inertia, program_);
