@@ -9,7 +9,8 @@ largest mbgen generates, and chinup14) it runs `mbgen-generator generate` with i
 forms (--derivatives auto), then for every function the umbrella header's banner lists writes a
 translation unit that instantiates that function alone with double and times `g++ -std=c++17
 -O2 -c` on it: wall seconds and peak resident memory of the compiler (ru_maxrss of the child,
-from os.wait4). The issue's target: every function <= 20 s and <= 1 GB at -O2 on this machine.
+from os.wait4) and its CPU seconds (user + system: on a loaded machine, what an idle one's wall time
+would be). The issue's target: every function <= 20 s and <= 1 GB at -O2 on this machine.
 Progress on stderr, results as JSON.
 """
 import argparse
@@ -36,7 +37,8 @@ ARGS = {
 
 
 def run_child(cmd):
-    """Wall seconds and peak RSS (KiB) of one child process; raises on failure."""
+    """Wall seconds, peak RSS (KiB) and CPU seconds (user + system) of one child process;
+    raises on failure. On a loaded machine the CPU time is what an idle one's wall time would be."""
     start = time.perf_counter()
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     _, status, usage = os.wait4(proc.pid, 0)
@@ -44,7 +46,7 @@ def run_child(cmd):
     err = proc.stderr.read().decode()
     if status != 0:
         raise RuntimeError("%s failed:\n%s" % (" ".join(cmd), err[-2000:]))
-    return wall, usage.ru_maxrss
+    return wall, usage.ru_maxrss, usage.ru_utime + usage.ru_stime
 
 
 def functions(umbrella):
@@ -80,27 +82,29 @@ def main():
                         "--prismatic-fraction", "0.1", "--states", "0", "--out", tree], check=True,
                        stdout=subprocess.DEVNULL)
         models = [("tree64", tree), ("chinup14", os.path.join(args.source, "models", "chinup14.yaml"))]
+    load_start = os.getloadavg()
     compiler = subprocess.run(["g++", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
     rows = []
     for name, path in models:
         out = os.path.join(args.work, "gen_" + name)
         shutil.rmtree(out, ignore_errors=True)
-        gen_wall, gen_rss = run_child([args.generator, "generate", path, "--out", out, "--name", name])
+        gen_wall, gen_rss, gen_cpu = run_child([args.generator, "generate", path, "--out", out, "--name", name])
         include = os.path.join(out)
         for function, flops in functions(os.path.join(out, name + ".hpp")):
             if function not in ARGS:
                 continue
             tu = os.path.join(args.work, "%s_%s.cpp" % (name, function))
             open(tu, "w").write(translation_unit(name, function))
-            wall, rss = run_child(["g++", "-std=c++17", "-O2", "-I", include, "-isystem", "/usr/include/eigen3",
+            wall, rss, cpu = run_child(["g++", "-std=c++17", "-O2", "-I", include, "-isystem", "/usr/include/eigen3",
                                    "-c", tu, "-o", os.path.join(args.work, "out.o")])
             rows.append({"model": name, "function": function, "flops": flops, "wall_s": round(wall, 2),
-                         "rss_mib": round(rss / 1024.0, 1)})
-            print("compile_functions: %-10s %-34s %8d flops %7.2f s %7.1f MiB" % (name, function, flops, wall,
-                                                                                rss / 1024.0), file=sys.stderr)
+                         "cpu_s": round(cpu, 2), "rss_mib": round(rss / 1024.0, 1)})
+            print("compile_functions: %-10s %-34s %8d flops %7.2f s (cpu %.2f s) %7.1f MiB" % (
+                name, function, flops, wall, cpu, rss / 1024.0), file=sys.stderr)
         rows.append({"model": name, "function": "(mbgen generate)", "flops": 0, "wall_s": round(gen_wall, 2),
-                     "rss_mib": round(gen_rss / 1024.0, 1)})
-    json.dump({"compiler": compiler, "flags": "-std=c++17 -O2", "load": os.getloadavg(), "rows": rows},
+                     "cpu_s": round(gen_cpu, 2), "rss_mib": round(gen_rss / 1024.0, 1)})
+    json.dump({"compiler": compiler, "flags": "-std=c++17 -O2", "load_start": load_start, "load": os.getloadavg(),
+               "rows": rows},
               open(args.out, "w"), indent=1)
 
 

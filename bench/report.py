@@ -314,23 +314,29 @@ def compile_functions(out, r):
     if not files:
         return
     out.append("\n### Compile time of each emitted function (`bench/compile_functions.py`)\n")
-    out.append("One translation unit per function of the default forms (`--derivatives auto`), instantiated with "
-               "double, `g++ -std=c++17 -O2 -c`, wall s and the compiler's peak RSS; about 2-5 s of each is "
-               "parsing the whole umbrella header. Target (issue 18): every function <= 20 s and <= 1 GB.\n")
+    out.append("One translation unit per function of the default forms (`--derivatives auto`, `--dynamics auto`), "
+               "instantiated with double, `g++ -std=c++17 -O2 -c`: wall s, CPU s (user + system, what an idle "
+               "machine's wall time would be; the target is judged on it where recorded) and the compiler's peak "
+               "RSS; about 2-5 s of each is parsing the whole umbrella header. Target (issue 18): every function "
+               "<= 20 s and <= 1 GB.\n")
     for f in files:
         data = json.load(open(os.path.join(r, f)))
         rows = data["rows"]
         for model in dict.fromkeys(row["model"] for row in rows):
-            out.append("%s (`%s`, load average at the end of the file's run %s):\n" % (
-                model, data["compiler"], ", ".join("%.2f" % x for x in data["load"])))
-            out.append("| function | flops | wall s | peak RSS MiB | <= 20 s and <= 1 GB |")
-            out.append("|---|---|---|---|---|")
+            load = ", ".join("%.2f" % x for x in data["load"])
+            if "load_start" in data:
+                load = "%s at the start, %s at the end" % (", ".join("%.2f" % x for x in data["load_start"]), load)
+            out.append("%s (`%s`, load average of the file's run %s):\n" % (model, data["compiler"], load))
+            out.append("| function | flops | wall s | CPU s | peak RSS MiB | <= 20 s and <= 1 GB |")
+            out.append("|---|---|---|---|---|---|")
             for row in rows:
                 if row["model"] != model:
                     continue
-                ok = row["wall_s"] <= 20 and row["rss_mib"] <= 1024
-                out.append("| %s | %d | %.2f | %.0f | %s |" % (row["function"], row["flops"], row["wall_s"],
-                                                               row["rss_mib"], "yes" if ok else "**no**"))
+                seconds = row.get("cpu_s", row["wall_s"])
+                ok = seconds <= 20 and row["rss_mib"] <= 1024
+                out.append("| %s | %d | %.2f | %s | %.0f | %s |" % (
+                    row["function"], row["flops"], row["wall_s"], "%.2f" % row["cpu_s"] if "cpu_s" in row else "-",
+                    row["rss_mib"], "yes" if ok else "**no**"))
             out.append("")
 
 
