@@ -25,8 +25,8 @@ using namespace mbgen::test;  // the adapters of collocation_adapters.hpp
 namespace arm2 = mbgen::models::arm2;
 namespace arm3d = mbgen::models::arm3d;
 
-// A random point of a transcription with random multipliers (every cost, one torque
-// weight 0): the exact Hessian of the Lagrangian sigma f + lambda^T g against central
+// A random point of a transcription with random multipliers (every cost, the energy cost
+// in both forms, one torque weight 0): the exact Hessian of the Lagrangian sigma f + lambda^T g against central
 // differences of its exact gradient sigma grad f + J^T lambda (both checked above against
 // differences of f and g), column by column, the lower triangle mirrored. Every
 // entry outside the structure must be zero: the dense comparison covers them.
@@ -38,9 +38,10 @@ void expect_hessian_matches_central_differences(int dof, unsigned seed) {
   o.acceleration_regularization = 0.3;
   o.torque_weight = rng.vector(dof, 0.5, 2);
   o.torque_weight[dof - 1] = 0.0;  // no (tau, tau) entry for it
-  for (const CollocationCost cost : {CollocationCost::kAcceleration, CollocationCost::kTorque, CollocationCost::kEnergy}) {
-    SCOPED_TRACE("cost " + std::to_string(static_cast<int>(cost)));
-    o.cost = cost;
+  for (const CostAndForm& cost : kEveryCost) {
+    SCOPED_TRACE("cost " + cost_name(cost));
+    o.cost = cost.cost;
+    o.energy_form = cost.energy_form;
     const mbgen::CollocationTranscription<Dynamics> problem(dynamics, o);
     const int nv = problem.variable_count(), nc = problem.constraint_count();
     const Eigen::VectorXd x = rng.vector(nv, -2, 2), lambda = rng.vector(nc, -3, 3);
@@ -60,7 +61,7 @@ void expect_hessian_matches_central_differences(int dof, unsigned seed) {
     for (std::size_t e = 0; e < h.values.size(); ++e) {
       const int r = h.rows[e], c = h.cols[e];
       EXPECT_GE(r, c) << "entry " << e << " is not in the lower triangle";
-      EXPECT_EQ(r / (4 * dof), c / (4 * dof)) << "entry " << e << " couples two nodes";
+      EXPECT_EQ(r / problem.node_variables(), c / problem.node_variables()) << "entry " << e << " couples two nodes";
       EXPECT_TRUE(seen.emplace(r, c).second) << "entry (" << r << ", " << c << ") twice";
       dense(r, c) = h.values[e];
       dense(c, r) = h.values[e];

@@ -3,9 +3,12 @@
 // linearised pendulum; the constraints at the solution; a passive joint of the
 // generated arm2 checked with the numeric RNEA; each with the exact and the
 // limited-memory Hessian, which must agree; the planner's Jacobian and gradient
-// against central differences of its own functions; progress, Ipopt's failures, errors.
+// against central differences of its own functions; the split energy form's layout, and
+// its optimum against the absolute work and the smooth form's optima; progress, Ipopt's
+// failures, errors.
 // The Hessians' own tests are in collocation_hessian_test.cpp.
 #include <mbgen/collocation.hpp>
+#include <mbgen/energy.hpp>
 #include <mbgen/rnea.hpp>
 
 #include "collocation_adapters.hpp"
@@ -16,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -177,8 +181,9 @@ TEST(Collocation, PassiveElbowOfArm2HasNoMomentAndObeysTheNumericDynamics) {
   EXPECT_NEAR(plans[0].objective, plans[1].objective, mbgen::tol::kCollocationHessiansCost * plans[1].objective);
 }
 
-// A random point of arm2's transcription (every cost): the planner's Jacobian entries
-// and cost gradient against central differences of its own constraints and cost.
+// A random point of arm2's transcription (every cost, the energy cost in both forms): the
+// planner's Jacobian entries and cost gradient against central differences of its own
+// constraints and cost.
 template <class Dynamics>
 void expect_derivatives_match_central_differences(unsigned seed) {
   const Dynamics dynamics;
@@ -186,8 +191,10 @@ void expect_derivatives_match_central_differences(unsigned seed) {
   CollocationOptions o = rest_to_rest(rng.vector(2, -1, 1), rng.vector(2, -1, 1), 0.1, 0.9, 4);
   o.acceleration_regularization = 0.3;
   o.torque_weight = Eigen::Vector2d(0.7, 1.9);
-  for (const CollocationCost cost : {CollocationCost::kAcceleration, CollocationCost::kTorque, CollocationCost::kEnergy}) {
-    o.cost = cost;
+  for (const CostAndForm& cost : kEveryCost) {
+    SCOPED_TRACE("cost " + cost_name(cost));
+    o.cost = cost.cost;
+    o.energy_form = cost.energy_form;
     const mbgen::CollocationTranscription<Dynamics> problem(dynamics, o);
     const int nv = problem.variable_count(), nc = problem.constraint_count();
     const Eigen::VectorXd x = rng.vector(nv, -2, 2);
@@ -209,7 +216,7 @@ void expect_derivatives_match_central_differences(unsigned seed) {
             << "row " << i << " column " << j;
       const double fd_grad = (problem.objective(xp.data()) - problem.objective(xm.data())) / (2 * step);
       EXPECT_LT(std::abs(grad[j] - fd_grad), mbgen::tol::kJacobianFd * (1.0 + std::abs(fd_grad)))
-          << "gradient " << j << " cost " << static_cast<int>(cost);
+          << "gradient " << j;
     }
   }
 }
@@ -220,6 +227,108 @@ TEST(Collocation, JacobianAndGradientMatchCentralDifferences) {
 
 TEST(Collocation, AutoDiffDerivativesGiveTheSameCheckedJacobian) {
   expect_derivatives_match_central_differences<Arm2AutoDiffDynamics>(6);
+}
+
+// The split energy form on arm2 (N = 4, random guess): 2 n more variables (p+, p-, >= 0,
+// no upper bound) and n more rows per node, the power rows met exactly by pack's
+// p+- = max(+-tau qd, 0); p+- enter linearly, so the quasi-Newton Hessian leaves them out;
+// power_smoothing plays no part.
+TEST(Collocation, SplitEnergyFormAddsThePowersAndTheirRows) {
+  mbgen::test::Rng rng(23);
+  const Arm2Dynamics dynamics;
+  const int n = arm2::kDof, nodes = 5;
+  CollocationOptions o = rest_to_rest(rng.vector(n, -1, 1), rng.vector(n, -1, 1), 0.0, 1.0, nodes - 1);
+  o.cost = CollocationCost::kEnergy;
+  const mbgen::CollocationTranscription<Arm2Dynamics> smooth(dynamics, o);
+  o.energy_form = mbgen::CollocationEnergyForm::kSplit;
+  o.power_smoothing = 0.0;
+  const mbgen::CollocationTranscription<Arm2Dynamics> split(dynamics, o);
+  ASSERT_TRUE(split.split());
+  EXPECT_FALSE(smooth.split());
+  EXPECT_EQ(split.node_variables(), 6 * n);
+  EXPECT_EQ(split.variable_count(), smooth.variable_count() + 2 * n * nodes);
+  EXPECT_EQ(split.constraint_count(), smooth.constraint_count() + n * nodes);
+  EXPECT_EQ(split.nonlinear_variables().size(), smooth.nonlinear_variables().size());
+
+  mbgen::CollocationGuess guess{rng.vector(nodes * n, -1, 1).reshaped(nodes, n),
+                                rng.vector(nodes * n, -2, 2).reshaped(nodes, n),
+                                rng.vector(nodes * n, -5, 5).reshaped(nodes, n), Eigen::MatrixXd()};
+  const Eigen::VectorXd x = split.pack(guess);
+  Eigen::VectorXd g(split.constraint_count()), lower, upper;
+  split.constraints(x.data(), g.data());
+  split.bounds(lower, upper);
+  const mbgen::CollocationGuess back = split.unpack(x);
+  EXPECT_EQ(back.q, guess.q);
+  for (int k = 0; k < nodes; ++k)
+    for (int i = 0; i < n; ++i) {
+      const double p = back.tau(k, i) * back.qd(k, i);
+      const int plus = split.index(k, 4, i), minus = split.index(k, 5, i);
+      EXPECT_EQ(x[plus] - x[minus], p) << "node " << k;
+      EXPECT_EQ(std::min(x[plus], x[minus]), 0.0) << "node " << k;
+      EXPECT_EQ(g[split.dynamics_row(k) + i], 0.0) << "node " << k;       // tau = ID
+      EXPECT_EQ(g[split.dynamics_row(k) + n + i], 0.0) << "node " << k;   // power row
+      EXPECT_EQ(lower[plus], 0.0);
+      EXPECT_EQ(lower[minus], 0.0);
+      EXPECT_GT(upper[plus], 1e19);
+      EXPECT_GT(upper[minus], 1e19);
+    }
+}
+
+// The double integrator from rest at 0 to rest at 1 in 1 s (N = 30, r = 0.1): it speeds up
+// and slows down, so its power changes sign. The split form's optimum (both Hessians) meets
+// the constraints and costs the absolute work recomputed from its nodes plus the
+// regularization. The smooth integrand lies between |P| and |P| + eps, so on the same nodes
+// the smooth optimum J(eps) lies between the split optimum J* and J* + n eps T: it must,
+// and approach J* as eps goes from 0.1 to 0.01 (the gap falls about tenfold).
+TEST(Collocation, SplitEnergyOptimumIsTheAbsoluteWorkAndTheLimitOfTheSmoothOnes) {
+  const LinearDynamics dynamics = double_integrator(1);
+  CollocationOptions o =
+      rest_to_rest(Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0), 0.0, 1.0, 30);
+  o.cost = CollocationCost::kEnergy;
+  o.acceleration_regularization = 0.1;
+  o.tolerance = 1e-10;
+  o.energy_form = mbgen::CollocationEnergyForm::kSplit;
+  const auto regularization = [&](const CollocationResult& r) {
+    const Eigen::VectorXd l = 0.5 * o.acceleration_regularization * r.qdd.rowwise().squaredNorm();
+    double sum = 0.0;
+    for (Eigen::Index k = 0; k + 1 < r.t.size(); ++k) sum += 0.5 * (r.t[k + 1] - r.t[k]) * (l[k] + l[k + 1]);
+    return sum;
+  };
+  std::vector<CollocationResult> plans;
+  for (const CollocationHessian hessian : kBothHessians) {
+    SCOPED_TRACE(mbgen::collocation_hessian_name(hessian));
+    o.hessian = hessian;
+    const CollocationResult r = mbgen::plan_collocation(dynamics, o);
+    EXPECT_EQ(r.status, "Solve_Succeeded");
+    EXPECT_LT(r.constraint_violation, mbgen::tol::kCollocationConstraint);
+    EXPECT_LT(recomputed_violation(dynamics, r), mbgen::tol::kCollocationConstraint);
+    const Eigen::MatrixXd power = r.tau.cwiseProduct(r.qd);
+    EXPECT_GT(power.maxCoeff(), 0.1);
+    EXPECT_LT(power.minCoeff(), -0.1);
+    ASSERT_EQ(r.power_positive.rows(), r.t.size());
+    EXPECT_GE(r.power_positive.minCoeff(), 0.0);
+    EXPECT_GE(r.power_negative.minCoeff(), 0.0);
+    EXPECT_LT(max_abs(r.power_positive - r.power_negative - power), mbgen::tol::kCollocationConstraint);
+    const double work = mbgen::absolute_work(r.t, r.tau, r.qd);
+    EXPECT_NEAR(r.objective - regularization(r), work, mbgen::tol::kCollocationSplitWork * work);
+    plans.push_back(r);
+  }
+  EXPECT_NEAR(plans[0].objective, plans[1].objective, mbgen::tol::kCollocationHessiansCost * plans[1].objective);
+
+  const double j_star = plans[0].objective, span = o.t2 - o.t1;
+  o.energy_form = mbgen::CollocationEnergyForm::kSmooth;
+  o.hessian = CollocationHessian::kExact;
+  std::vector<double> gap;
+  for (const double eps : {0.1, 0.01}) {
+    SCOPED_TRACE("eps " + std::to_string(eps));
+    o.power_smoothing = eps;
+    const CollocationResult r = mbgen::plan_collocation(dynamics, o);
+    EXPECT_TRUE(r.power_positive.size() == 0 && r.power_negative.size() == 0);
+    gap.push_back(r.objective - j_star);
+    EXPECT_GT(gap.back(), -mbgen::tol::kCollocationHessiansCost * j_star);
+    EXPECT_LT(gap.back(), eps * span);  // n = 1
+  }
+  EXPECT_LT(gap[1], 0.2 * gap[0]);
 }
 
 TEST(Collocation, ProgressIsReportedAndCanStopTheSolve) {

@@ -107,13 +107,18 @@ class CollocationNlp : public Ipopt::TNLP {
   }
 
   // tau and the dynamics rows scaled by each coordinate's largest |tau| in the start
-  // (at least 1), the cost by its value at the start: all O(1) for the quasi-Newton Hessian
+  // (at least 1), the split form's p+, p- and power rows by its largest |tau qd| (at
+  // least 1), the cost by its value at the start: all O(1) for the quasi-Newton Hessian
   bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n, Ipopt::Number* x_scaling,
                               bool& use_g_scaling, Ipopt::Index m, Ipopt::Number* g_scaling) override {
     const int dof = p_.dof();
-    Eigen::VectorXd tau_scale = Eigen::VectorXd::Ones(dof);
+    Eigen::VectorXd tau_scale = Eigen::VectorXd::Ones(dof), power_scale = Eigen::VectorXd::Ones(dof);
     for (int k = 0; k <= p_.intervals(); ++k)
-      for (int i = 0; i < dof; ++i) tau_scale[i] = std::max(tau_scale[i], std::abs(start_[p_.index(k, 3, i)]));
+      for (int i = 0; i < dof; ++i) {
+        const double tau = start_[p_.index(k, 3, i)], qd = start_[p_.index(k, 1, i)];
+        tau_scale[i] = std::max(tau_scale[i], std::abs(tau));
+        power_scale[i] = std::max(power_scale[i], std::abs(tau * qd));
+      }
     obj_scaling = 1.0 / std::max(1.0, std::abs(p_.objective(start_.data())));
     use_x_scaling = use_g_scaling = true;
     std::fill(x_scaling, x_scaling + n, 1.0);
@@ -121,7 +126,10 @@ class CollocationNlp : public Ipopt::TNLP {
     for (int k = 0; k <= p_.intervals(); ++k)
       for (int i = 0; i < dof; ++i) {
         x_scaling[p_.index(k, 3, i)] = 1.0 / tau_scale[i];
-        g_scaling[3 * dof * k + i] = 1.0 / tau_scale[i];
+        g_scaling[p_.dynamics_row(k) + i] = 1.0 / tau_scale[i];
+        if (!p_.split()) continue;
+        x_scaling[p_.index(k, 4, i)] = x_scaling[p_.index(k, 5, i)] = 1.0 / power_scale[i];
+        g_scaling[p_.dynamics_row(k) + dof + i] = 1.0 / power_scale[i];
       }
     return true;
   }
@@ -285,16 +293,21 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   }
 
   CollocationResult r;
-  const CollocationGuess nodes = problem.unpack(nlp->solution());
+  const Eigen::VectorXd x = problem.with_exact_power_split(nlp->solution());
+  const CollocationGuess nodes = problem.unpack(x);
   r.q = nodes.q;
   r.qd = nodes.qd;
   r.qdd = nodes.qdd;
   r.tau = nodes.tau;
+  if (problem.split()) {
+    r.power_positive = problem.node_values(x, 4);
+    r.power_negative = problem.node_values(x, 5);
+  }
   r.t.resize(options.intervals + 1);
   for (int k = 0; k <= options.intervals; ++k) r.t[k] = problem.node_time(k);
-  r.objective = problem.objective(nlp->solution().data());
+  r.objective = problem.objective(x.data());
   Eigen::VectorXd g(problem.constraint_count());
-  problem.constraints(nlp->solution().data(), g.data());
+  problem.constraints(x.data(), g.data());
   r.constraint_violation = g.cwiseAbs().maxCoeff();
   r.iterations = iterations;
   r.status = name;

@@ -16,8 +16,30 @@ namespace mbgen {
 enum class CollocationCost {
   kAcceleration,  ///< \f$ \tfrac12 \ddot q^T \ddot q \f$: the LQ plan's cost with R = I (lq_planner.hpp)
   kTorque,        ///< \f$ \tau^T W \tau \f$, W diagonal (CollocationOptions::torque_weight)
-  kEnergy,        ///< \f$ \sum_i \sqrt{(\tau_i \dot q_i)^2 + \varepsilon^2} \f$, a smooth \f$ \sum_i |P_i| \f$
+  kEnergy,        ///< \f$ \sum_i |P_i| \f$, \f$ P_i = \tau_i \dot q_i \f$, in the form CollocationOptions::energy_form
 };
+
+/// How the energy cost's \f$ |P_i| \f$ enters the nonlinear program (CollocationCost::kEnergy).
+enum class CollocationEnergyForm {
+  /// \f$ \sqrt{P_i^2 + \varepsilon^2} \f$ (\f$ \varepsilon \f$: CollocationOptions::power_smoothing):
+  /// no extra variables, but the integrand's curvature \f$ \varepsilon^2 / s^3 \f$ spikes
+  /// where P_i changes sign
+  kSmooth,
+  /// exact: per node and coordinate two more variables \f$ p^+_i, p^-_i \ge 0 \f$ and one more
+  /// equality row \f$ \tau_i \dot q_i - p^+_i + p^-_i = 0 \f$, the integrand \f$ p^+_i + p^-_i \f$
+  /// (linear). At an optimum one of the two is 0, so the cost is \f$ \int \sum_i |P_i| dt \f$ by
+  /// the trapezoid rule, with no smoothing.
+  kSplit,
+};
+
+/// "smooth" or "split".
+inline const char* collocation_energy_form_name(CollocationEnergyForm f) {
+  switch (f) {
+    case CollocationEnergyForm::kSmooth: return "smooth";
+    case CollocationEnergyForm::kSplit: return "split";
+  }
+  return "unknown";
+}
 
 /// The Hessian of the Lagrangian that Ipopt is given (collocation_transcription.hpp).
 enum class CollocationHessian {
@@ -63,16 +85,22 @@ struct CollocationOptions {
   /// then misstates the work done, so small torques seem to lift the body); a small r
   /// rules them out and changes a smooth optimum little. 0: none.
   double acceleration_regularization = 0.0;
-  /// \f$ \varepsilon \f$ of kEnergy, W. Each joint's integrand exceeds |P_i| by at most
-  /// \f$ \varepsilon \f$ (by \f$ \varepsilon \f$ where P_i = 0), so the cost overstates
-  /// \f$ \int \sum |P_i| dt \f$ by at most \f$ n \varepsilon (t_2 - t_1) \f$; 1 W is small
-  /// against human joint powers (tens to hundreds of W) and keeps the integrand's curvature
-  /// \f$ \dot q^2 / \varepsilon \f$ moderate for the quasi-Newton Hessian.
+  /// The form of kEnergy's \f$ |P_i| \f$. kSmooth, the default, keeps the variables and rows of
+  /// the other costs; kSplit adds 2 n variables and n rows per node (collocation_transcription.hpp).
+  CollocationEnergyForm energy_form = CollocationEnergyForm::kSmooth;
+  /// \f$ \varepsilon \f$ of kEnergy in the form kSmooth, W (kSplit has none). Each joint's
+  /// integrand exceeds |P_i| by at most \f$ \varepsilon \f$ (by \f$ \varepsilon \f$ where
+  /// P_i = 0), so the cost overstates \f$ \int \sum |P_i| dt \f$ by at most
+  /// \f$ n \varepsilon (t_2 - t_1) \f$; 1 W is small against human joint powers (tens to
+  /// hundreds of W) and keeps the integrand's curvature \f$ \dot q^2 / \varepsilon \f$
+  /// moderate for the quasi-Newton Hessian.
   double power_smoothing = 1.0;
   /// The Hessian of the Lagrangian. kAuto is kExact for adapters with inverse_dynamics_hessian:
   /// on the chin-up's torque cost it needs 47 iterations where the quasi-Newton Hessian needs
-  /// 510 (N = 50), a seventeenth of the CPU time. On the energy cost Ipopt did not converge with
-  /// it (its curvature spikes where a power changes sign); kLimitedMemory did (bench/RESULTS.md).
+  /// 510 (N = 50), a seventeenth of the CPU time. On the smooth energy cost Ipopt did not
+  /// converge with it (its curvature spikes where a power changes sign); kLimitedMemory did
+  /// (bench/RESULTS.md). On the split energy cost both converge, in 37 and 38 iterations
+  /// (chin-up, N = 50; bench/RESULTS.notes.md).
   CollocationHessian hessian = CollocationHessian::kAuto;
   double tolerance = 1e-8;             ///< Ipopt `tol` (scaled KKT error)
   /// Ipopt `constr_viol_tol` and `acceptable_constr_viol_tol`. Ipopt 3.11 appears to test it
@@ -105,10 +133,15 @@ struct CollocationResult {
   Eigen::VectorXd t;                ///< node times, N + 1, s
   Eigen::MatrixXd q, qd, qdd, tau;  ///< (N + 1) x n each
   double objective = 0.0;           ///< the trapezoid-rule cost
-  double constraint_violation = 0.0;  ///< max |g| over dynamics (N m, N) and defects (rad, m, rad/s, m/s)
+  /// max |g| over dynamics (N m, N), defects (rad, m, rad/s, m/s) and the split form's power rows (W)
+  double constraint_violation = 0.0;
   int iterations = 0;
   std::string status;               ///< Ipopt's ApplicationReturnStatus name
   CollocationHessian hessian = CollocationHessian::kExact;  ///< the one used: kExact or kLimitedMemory
+  /// CollocationEnergyForm::kSplit: \f$ p^+ \f$ and \f$ p^- \f$ at the nodes, (N + 1) x n each, W,
+  /// with tau qd = p+ - p- to rounding (CollocationTranscription::with_exact_power_split);
+  /// other costs and forms: empty.
+  Eigen::MatrixXd power_positive, power_negative;
 };
 
 }  // namespace mbgen

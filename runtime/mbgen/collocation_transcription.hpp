@@ -15,29 +15,40 @@
 // and the cost is integrated by the trapezoid rule on the same nodes. The
 // method is second order: states, controls and cost converge as O(h^2).
 //
+// The energy cost in the split form (CollocationEnergyForm::kSplit) adds at every
+// node the variables p+ and p- (n each, >= 0) and the rows
+//   tau_i qd_i - p+_i + p-_i = 0,
+// with the integrand sum_i (p+_i + p-_i), linear. Where both p+_i and p-_i are > 0,
+// lowering both by the same amount keeps the row and lowers the cost, so at an optimum
+// one of them is 0 and the integrand is sum_i |tau_i qd_i| exactly: the cost is the
+// absolute work, with no smoothing and no kink in any function Ipopt sees (the kink of
+// |P| has moved into the bounds p+- >= 0).
+//
 // Derivatives. The constraint Jacobian is exact and sparse: the defects are
 // linear, and the dynamics rows of node k hold dtau/dq, dtau/dqd and
 // dtau/dqdd = M(q_k) from the model, and -I for tau_k. The planner never
 // differences anything. The Hessian of the Lagrangian
 //   sigma grad^2 f + sum_k grad^2 (lambda_k^T ID(q_k, qd_k, qdd_k))
 // (lambda_k: the multipliers of node k's dynamics rows; the defects are linear and
-// add nothing) is either exact (CollocationHessian::kExact: the cost's analytic
-// second derivatives and the adapter's inverse_dynamics_hessian) or Ipopt's
-// limited-memory quasi-Newton (BFGS) approximation (kLimitedMemory,
-// `hessian_approximation limited-memory`), restricted to the variables that enter
-// nonlinearly. The exact Hessian's sparsity follows from the structure and holds for
-// every model: node k's block couples only node k's variables, and in x = (q, qd, qdd)
+// add nothing; the split form's power rows add their multiplier at (tau_i, qd_i)) is
+// either exact (CollocationHessian::kExact: the cost's analytic second derivatives
+// and the adapter's inverse_dynamics_hessian) or Ipopt's limited-memory quasi-Newton
+// (BFGS) approximation (kLimitedMemory, `hessian_approximation limited-memory`),
+// restricted to the variables that enter nonlinearly. The exact Hessian's sparsity
+// follows from the structure and holds for every model: node k's block couples only
+// node k's variables, and in x = (q, qd, qdd)
 //   d2(lambda^T tau)/dqdd dqdd = 0 and d2(lambda^T tau)/dqdd dqd = 0,
 // since dtau/dqdd = M(q) depends on q only, while the (q, q), (qd, q), (qd, qd) and
 // (qdd, q) blocks are dense in general (the Coriolis terms are quadratic in qd, M
 // depends on q). The cost adds qdd_i qdd_i (acceleration cost or r > 0), tau_i tau_i
-// (torque cost, W_i > 0) and tau_i tau_i, tau_i qd_i, qd_i qd_i (energy cost);
-// tau enters nothing else. Zeros of one model inside those blocks are not exploited
+// (torque cost, W_i > 0) and tau_i tau_i, tau_i qd_i, qd_i qd_i (smooth energy cost),
+// the split form's power rows tau_i qd_i; tau enters nothing else, and p+ and p- enter
+// only linearly. Zeros of one model inside those blocks are not exploited
 // (chinup14's tau does not depend on its bar slides' q, whose rows are zero): the
 // planner sees the adapter's values, not its expressions. Ipopt's scaling is ours:
 // tau and the dynamics rows by each coordinate's largest |tau| in the initial
-// guess, the cost by its initial value, so that both Hessians see O(1) curvature
-// in every block.
+// guess, p+, p- and the power rows by its largest |tau qd|, the cost by its initial
+// value, so that both Hessians see O(1) curvature in every block.
 //
 // The model enters through a dynamics adapter (any class with these const
 // members; n = number of coordinates):
@@ -96,9 +107,12 @@ inline constexpr bool kHasInverseDynamicsHessian = detail::HasInverseDynamicsHes
 /// \brief The trapezoidal transcription as a nonlinear program in plain Eigen terms:
 /// variables, bounds, cost, constraints and their exact derivatives.
 ///
-/// Variables, node-major: node k holds [q_k, qd_k, qdd_k, tau_k] at 4 n k.
+/// Variables, node-major: node k holds [q_k, qd_k, qdd_k, tau_k] at 4 n k, in the split
+/// energy form [q_k, qd_k, qdd_k, tau_k, p+_k, p-_k] at 6 n k (node_variables() per node).
 /// Constraints, node-major: node k holds its dynamics ID(q_k, qd_k, qdd_k) - tau_k at rows
-/// 3 n k .. 3 n k + n - 1, then (k < N) the q and qd defects of interval [t_k, t_{k+1}].
+/// dynamics_row(k) .. dynamics_row(k) + n - 1, in the split form then its power rows
+/// tau_k qd_k - p+_k + p-_k, then (k < N) the q and qd defects of interval [t_k, t_{k+1}];
+/// dynamics_row(k) is 3 n k, in the split form 4 n k.
 /// plan_collocation hands this to Ipopt; it is public so that it can be tested.
 template <class Dynamics>
 class CollocationTranscription {
@@ -115,20 +129,33 @@ class CollocationTranscription {
     check_options();
     n_ = static_cast<int>(o_.q1.size());
     h_ = (o_.t2 - o_.t1) / o_.intervals;
+    node_variables_ = (split() ? 6 : 4) * n_;
+    node_rows_ = (split() ? 4 : 3) * n_;
   }
 
   int dof() const { return n_; }
   int intervals() const { return o_.intervals; }
-  int variable_count() const { return 4 * n_ * (o_.intervals + 1); }
-  int constraint_count() const { return 3 * n_ * o_.intervals + n_; }
-  int jacobian_nonzeros() const { return (o_.intervals + 1) * (3 * n_ * n_ + n_) + 8 * n_ * o_.intervals; }
+  /// True for the energy cost in the split form (variables p+ and p-, power rows).
+  bool split() const { return o_.cost == CollocationCost::kEnergy && o_.energy_form == CollocationEnergyForm::kSplit; }
+  /// Variables per node: 4 n, in the split form 6 n.
+  int node_variables() const { return node_variables_; }
+  int variable_count() const { return node_variables_ * (o_.intervals + 1); }
+  /// N intervals of node_rows() (node, then defects) and the last node's own rows.
+  int constraint_count() const { return node_rows_ * (o_.intervals + 1) - 2 * n_; }
+  int jacobian_nonzeros() const {
+    return (o_.intervals + 1) * (3 * n_ * n_ + n_ + (split() ? 4 * n_ : 0)) + 8 * n_ * o_.intervals;
+  }
   const CollocationOptions& options() const { return o_; }
+
+  /// First row of node k's dynamics (n rows); the split form's power rows follow at + n.
+  int dynamics_row(int k) const { return node_rows_ * k; }
 
   /// Time of node k, s (t2 exactly at k = N).
   double node_time(int k) const { return k == o_.intervals ? o_.t2 : o_.t1 + h_ * k; }
 
-  /// Index of q_k(i), qd_k(i), qdd_k(i), tau_k(i) in the variables: block b = 0, 1, 2, 3.
-  int index(int k, int block, int i) const { return 4 * n_ * k + block * n_ + i; }
+  /// Index of q_k(i), qd_k(i), qdd_k(i), tau_k(i) in the variables: block b = 0, 1, 2, 3;
+  /// in the split form p+_k(i), p-_k(i): b = 4, 5.
+  int index(int k, int block, int i) const { return node_variables_ * k + block * n_ + i; }
 
   /// \brief Variable bounds (Ipopt's convention: +-2e19 is none), variable_count() each.
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
@@ -146,6 +173,8 @@ class CollocationTranscription {
         }
       }
       for (const int i : o_.passive) lower[index(k, 3, i)] = upper[index(k, 3, i)] = 0.0;
+      if (split())
+        for (int i = 0; i < n_; ++i) lower[index(k, 4, i)] = lower[index(k, 5, i)] = 0.0;  // p+, p- >= 0
     }
     // boundary states: fixed variables
     for (int i = 0; i < n_; ++i) {
@@ -157,6 +186,7 @@ class CollocationTranscription {
   }
 
   /// \brief Node values stacked into the variables; an empty guess.tau is ID(q, qd, qdd).
+  /// In the split form p+ = max(tau qd, 0) and p- = max(-tau qd, 0), so that the power rows hold.
   /// \throws std::invalid_argument on sizes other than (N + 1) x n
   Eigen::VectorXd pack(const CollocationGuess& guess) const {
     const Eigen::Index rows = o_.intervals + 1;
@@ -172,19 +202,44 @@ class CollocationTranscription {
       x.segment(index(k, 3, 0), n_) =
           guess.tau.size() ? Eigen::VectorXd(guess.tau.row(k).transpose())
                            : dynamics_.inverse_dynamics(node(x.data(), k, 0), node(x.data(), k, 1), node(x.data(), k, 2));
+      if (!split()) continue;
+      for (int i = 0; i < n_; ++i) {
+        const double p = x[index(k, 3, i)] * x[index(k, 1, i)];
+        x[index(k, 4, i)] = std::max(p, 0.0);
+        x[index(k, 5, i)] = std::max(-p, 0.0);
+      }
     }
     return x;
   }
 
-  /// \brief The variables as node values (rows: nodes).
+  /// \brief x with the split form's power rows met exactly: p+ = max(P, 0) + c, p- = max(-P, 0) + c,
+  /// P = tau qd, c = max(min(p+, p-), 0) from x (what the pair holds beyond |P|, kept so that the
+  /// cost still shows it). Ipopt ends with p+- projected onto >= 0 (honor_original_bounds), which
+  /// leaves a row off by up to its bound relaxation (bound_relax_factor 1e-8: seen 1.01e-8 W).
+  /// Other forms: x unchanged.
+  Eigen::VectorXd with_exact_power_split(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd y = x;
+    if (!split()) return y;
+    for (int k = 0; k <= o_.intervals; ++k)
+      for (int i = 0; i < n_; ++i) {
+        const double p = x[index(k, 3, i)] * x[index(k, 1, i)];
+        const double c = std::max(std::min(x[index(k, 4, i)], x[index(k, 5, i)]), 0.0);
+        y[index(k, 4, i)] = std::max(p, 0.0) + c;
+        y[index(k, 5, i)] = std::max(-p, 0.0) + c;
+      }
+    return y;
+  }
+
+  /// \brief One block of the variables at every node: (N + 1) x n (block as in index()).
+  Eigen::MatrixXd node_values(const Eigen::VectorXd& x, int block) const {
+    Eigen::MatrixXd v(o_.intervals + 1, n_);
+    for (int k = 0; k <= o_.intervals; ++k) v.row(k) = x.segment(index(k, block, 0), n_).transpose();
+    return v;
+  }
+
+  /// \brief The variables as node values (rows: nodes); the split form's p+ and p- are node_values(x, 4), (x, 5).
   CollocationGuess unpack(const Eigen::VectorXd& x) const {
-    CollocationGuess g;
-    Eigen::MatrixXd* blocks[] = {&g.q, &g.qd, &g.qdd, &g.tau};
-    for (int b = 0; b < 4; ++b) {
-      blocks[b]->resize(o_.intervals + 1, n_);
-      for (int k = 0; k <= o_.intervals; ++k) blocks[b]->row(k) = x.segment(index(k, b, 0), n_).transpose();
-    }
-    return g;
+    return {node_values(x, 0), node_values(x, 1), node_values(x, 2), node_values(x, 3)};
   }
 
   /// \brief The trapezoid-rule cost \f$ \sum_k w_k L_k \f$, \f$ w_0 = w_N = h/2 \f$, else h.
@@ -197,7 +252,9 @@ class CollocationTranscription {
         switch (o_.cost) {
           case CollocationCost::kAcceleration: l += 0.5 * qdd * qdd; break;
           case CollocationCost::kTorque: l += weight(i) * tau * tau; break;
-          case CollocationCost::kEnergy: l += std::hypot(tau * qd, o_.power_smoothing); break;
+          case CollocationCost::kEnergy:
+            l += split() ? x[index(k, 4, i)] + x[index(k, 5, i)] : std::hypot(tau * qd, o_.power_smoothing);
+            break;
         }
         if (o_.cost != CollocationCost::kAcceleration) l += 0.5 * o_.acceleration_regularization * qdd * qdd;
       }
@@ -217,6 +274,10 @@ class CollocationTranscription {
           case CollocationCost::kAcceleration: grad[index(k, 2, i)] = w * qdd; break;
           case CollocationCost::kTorque: grad[index(k, 3, i)] = 2.0 * w * weight(i) * tau; break;
           case CollocationCost::kEnergy: {
+            if (split()) {  // p+ + p-
+              grad[index(k, 4, i)] = grad[index(k, 5, i)] = w;
+              break;
+            }
             // d/dp sqrt(p^2 + eps^2) = p / sqrt(p^2 + eps^2), p = tau qd
             const double p = tau * qd, s = std::hypot(p, o_.power_smoothing);
             grad[index(k, 1, i)] = w * p * tau / s;
@@ -233,10 +294,15 @@ class CollocationTranscription {
   void constraints(const double* x, double* g) const {
     const int nn = o_.intervals;
     for (int k = 0; k <= nn; ++k) {
-      const int row = 3 * n_ * k;
+      int row = dynamics_row(k);
       const Eigen::VectorXd tau = dynamics_.inverse_dynamics(node(x, k, 0), node(x, k, 1), node(x, k, 2));
       if (tau.size() != n_) throw std::invalid_argument(size_message("the dynamics' inverse_dynamics"));
       for (int i = 0; i < n_; ++i) g[row + i] = tau[i] - x[index(k, 3, i)];
+      if (split()) {
+        row += n_;
+        for (int i = 0; i < n_; ++i)
+          g[row + i] = x[index(k, 3, i)] * x[index(k, 1, i)] - x[index(k, 4, i)] + x[index(k, 5, i)];
+      }
       if (k == nn) break;
       for (int i = 0; i < n_; ++i) {
         g[row + n_ + i] = x[index(k + 1, 0, i)] - x[index(k, 0, i)] - 0.5 * h_ * (x[index(k, 1, i)] + x[index(k + 1, 1, i)]);
@@ -295,7 +361,8 @@ class CollocationTranscription {
   }
 
   /// The variables q, qd, qdd (and tau for the torque and energy costs) enter the
-  /// Lagrangian nonlinearly; the quasi-Newton Hessian approximates only those.
+  /// Lagrangian nonlinearly; the quasi-Newton Hessian approximates only those (the split
+  /// form's p+ and p- enter linearly).
   std::vector<int> nonlinear_variables() const {
     const int blocks = o_.cost == CollocationCost::kAcceleration ? 3 : 4;
     std::vector<int> v;
@@ -332,7 +399,7 @@ class CollocationTranscription {
     Eigen::MatrixXd dq, dqd, m;
     const int nn = o_.intervals;
     for (int k = 0; k <= nn; ++k) {
-      const int row = 3 * n_ * k;
+      int row = dynamics_row(k);
       // dynamics: [dtau/dq, dtau/dqd, M(q), -I] in the rows of node k
       if (x) {
         const Eigen::VectorXd q = node(x, k, 0), qd = node(x, k, 1), qdd = node(x, k, 2);
@@ -347,6 +414,16 @@ class CollocationTranscription {
         for (int j = 0; j < n_; ++j) put(row + i, index(k, 1, j), x ? dqd(i, j) : 0.0);
         for (int j = 0; j < n_; ++j) put(row + i, index(k, 2, j), x ? m(i, j) : 0.0);
         put(row + i, index(k, 3, i), -1.0);
+      }
+      // the split form's powers: tau_i qd_i - p+_i + p-_i
+      if (split()) {
+        row += n_;
+        for (int i = 0; i < n_; ++i) {
+          put(row + i, index(k, 1, i), x ? x[index(k, 3, i)] : 0.0);
+          put(row + i, index(k, 3, i), x ? x[index(k, 1, i)] : 0.0);
+          put(row + i, index(k, 4, i), -1.0);
+          put(row + i, index(k, 5, i), 1.0);
+        }
       }
       if (k == nn) break;
       // defects of interval k: linear, constant coefficients
@@ -363,7 +440,8 @@ class CollocationTranscription {
   }
 
   // (row, column), row >= column, of one node's Hessian entries that can be non-zero, in
-  // local indices b n + i (block b: 0 q, 1 qd, 2 qdd, 3 tau; coordinate i), row-major
+  // local indices b n + i (block b: 0 q, 1 qd, 2 qdd, 3 tau; coordinate i), row-major;
+  // the split form's p+ and p- (blocks 4, 5) enter linearly and have none
   std::vector<std::pair<int, int>> node_hessian_pattern() const {
     const bool qdd_cost = o_.cost == CollocationCost::kAcceleration || o_.acceleration_regularization > 0.0;
     std::vector<std::pair<int, int>> pattern;
@@ -378,9 +456,10 @@ class CollocationTranscription {
     }
     for (int i = 0; i < n_; ++i) {
       const int tau = 3 * n_ + i;
-      if (o_.cost == CollocationCost::kEnergy) pattern.emplace_back(tau, n_ + i);  // (tau_i, qd_i)
-      if (o_.cost == CollocationCost::kEnergy || (o_.cost == CollocationCost::kTorque && weight(i) != 0.0))
-        pattern.emplace_back(tau, tau);
+      // (tau_i, qd_i): the smooth cost or the split form's power row
+      if (o_.cost == CollocationCost::kEnergy) pattern.emplace_back(tau, n_ + i);
+      const bool smooth_energy = o_.cost == CollocationCost::kEnergy && !split();
+      if (smooth_energy || (o_.cost == CollocationCost::kTorque && weight(i) != 0.0)) pattern.emplace_back(tau, tau);
     }
     return pattern;
   }
@@ -388,7 +467,7 @@ class CollocationTranscription {
   // one loop for the structure and the values, so that their orders agree
   void hessian(const double* x, double sigma, const double* lambda, int* rows, int* cols, double* values) const {
     const std::vector<std::pair<int, int>> pattern = node_hessian_pattern();
-    const int nn = o_.intervals, block = 4 * n_;
+    const int nn = o_.intervals, block = 4 * n_;  // p+ and p- have no entries
     Eigen::MatrixXd local(block, block);
     std::size_t e = 0;
     for (int k = 0; k <= nn; ++k) {
@@ -396,7 +475,7 @@ class CollocationTranscription {
         local.setZero();
         // the dynamics of node k, weighted by its multipliers
         const Eigen::VectorXd q = node(x, k, 0), qd = node(x, k, 1), qdd = node(x, k, 2);
-        const Eigen::VectorXd lambda_k = Eigen::Map<const Eigen::VectorXd>(lambda + 3 * n_ * k, n_);
+        const Eigen::VectorXd lambda_k = Eigen::Map<const Eigen::VectorXd>(lambda + dynamics_row(k), n_);
         if constexpr (kHasInverseDynamicsHessian<Dynamics>) {
           const Eigen::MatrixXd d = dynamics_.inverse_dynamics_hessian(q, qd, qdd, lambda_k);
           if (d.rows() != 3 * n_ || d.cols() != 3 * n_)
@@ -416,6 +495,10 @@ class CollocationTranscription {
             case CollocationCost::kAcceleration: local(a, a) += w; break;
             case CollocationCost::kTorque: local(t, t) += 2.0 * w * weight(i); break;
             case CollocationCost::kEnergy: {
+              if (split()) {  // the power row's multiplier times d2(tau_i qd_i)/dtau_i dqd_i = 1
+                local(t, v) += lambda[dynamics_row(k) + n_ + i];
+                break;
+              }
               // L_i = sqrt(p^2 + eps^2), p = tau qd: L'' = eps^2 / s^3, L' = p / s, and
               // d2L/dtau dqd = L'' p + L' = p (p^2 + 2 eps^2) / s^3
               const double tau = x[index(k, 3, i)];
@@ -429,7 +512,7 @@ class CollocationTranscription {
           if (o_.cost != CollocationCost::kAcceleration) local(a, a) += w * o_.acceleration_regularization;
         }
       }
-      const int base = 4 * n_ * k;
+      const int base = index(k, 0, 0);
       for (const auto& rc : pattern) {
         if (rows) {
           rows[e] = base + rc.first;
@@ -465,7 +548,8 @@ class CollocationTranscription {
     }
     for (const int i : o_.passive)
       if (i < 0 || i >= n) fail("passive coordinate " + std::to_string(i) + " is not in [0, " + std::to_string(n) + ")");
-    if (o_.cost == CollocationCost::kEnergy && !(o_.power_smoothing > 0.0 && std::isfinite(o_.power_smoothing)))
+    if (o_.cost == CollocationCost::kEnergy && o_.energy_form == CollocationEnergyForm::kSmooth &&
+        !(o_.power_smoothing > 0.0 && std::isfinite(o_.power_smoothing)))
       fail("power_smoothing must be finite and > 0");
     if (!(o_.acceleration_regularization >= 0.0 && std::isfinite(o_.acceleration_regularization)))
       fail("acceleration_regularization must be finite and >= 0");
@@ -480,6 +564,7 @@ class CollocationTranscription {
   CollocationOptions o_;
   int n_ = 0;
   double h_ = 0.0;
+  int node_variables_ = 0, node_rows_ = 0;
 };
 
 }  // namespace mbgen

@@ -1,7 +1,8 @@
 // Dynamics adapters and helpers shared by the collocation tests (collocation.hpp):
 // linear dynamics with constant derivatives, an adapter without inverse_dynamics_hessian,
 // the generated arm2 and arm3d headers with their emitted derivatives (and arm2 with
-// AutoDiff ones), the violation of a solution recomputed from its nodes, rest-to-rest options.
+// AutoDiff ones), the violation of a solution recomputed from its nodes, rest-to-rest options,
+// the list of costs (the energy cost in both forms) that the derivative tests run through.
 #pragma once
 
 #include <mbgen/collocation.hpp>
@@ -12,11 +13,36 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <string>
 
 namespace mbgen::test {
 
+using mbgen::CollocationCost;
+using mbgen::CollocationEnergyForm;
 using mbgen::CollocationOptions;
 using mbgen::CollocationResult;
+
+// A cost and, for the energy cost, its form.
+struct CostAndForm {
+  CollocationCost cost;
+  CollocationEnergyForm energy_form = CollocationEnergyForm::kSmooth;
+};
+
+// Every cost, the energy cost in both forms; the split form last, so that the draws of a
+// seeded loop over them are those of the costs before it was added.
+inline constexpr CostAndForm kEveryCost[] = {{CollocationCost::kAcceleration},
+                                             {CollocationCost::kTorque},
+                                             {CollocationCost::kEnergy, CollocationEnergyForm::kSmooth},
+                                             {CollocationCost::kEnergy, CollocationEnergyForm::kSplit}};
+
+inline std::string cost_name(const CostAndForm& c) {
+  switch (c.cost) {
+    case CollocationCost::kAcceleration: return "acceleration";
+    case CollocationCost::kTorque: return "torque";
+    case CollocationCost::kEnergy: return std::string("energy, ") + mbgen::collocation_energy_form_name(c.energy_form);
+  }
+  return "unknown";
+}
 
 // tau = A qdd + D qd + K q: linear dynamics, so every derivative is a constant matrix.
 struct LinearDynamics {

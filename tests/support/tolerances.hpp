@@ -213,6 +213,12 @@ inline constexpr double kCollocationHessiansAgree = 1e-5;
 /// 1.3e-13 on arm2's passive elbow).
 inline constexpr double kCollocationHessiansCost = 1e-9;
 
+/// The split energy form's cost less its regularization against the absolute work
+/// int sum |tau qd| dt recomputed from the plan (energy.hpp), relative: the bound.
+/// They differ by the trapezoid of 2 min(p+, p-), Ipopt's complementarity at tol 1e-10 (seen
+/// ~1e-16 relative: the pair ends at its bound), while a sign error in a power row is O(1).
+inline constexpr double kCollocationSplitWork = 1e-6;
+
 /// The error ratio e_N / e_2N of a second-order method: 4, within 3.5 to 4.5 (order
 /// 2 +- 0.2) when N is large enough for the O(h^3) terms to fade (N >= 20 on the tests'
 /// O(1) problems; seen 3.7 to 3.9).
