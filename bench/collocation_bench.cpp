@@ -7,9 +7,10 @@
 // differentiation of the emitted derivatives; finite differences: central differences
 // of their own differenced gradient) and with Ipopt's limited-memory approximation.
 //   collocation_bench [--hessian exact|limited-memory] [--derivatives emitted|autodiff|differences]
-//                     [--problem grip|torque|energy ...] [--ipopt NAME=VALUE ...] [N ...]
+//                     [--problem grip|torque|energy|energy-split ...] [--ipopt NAME=VALUE ...] [N ...]
 // (default: both Hessians, all three derivatives, problems grip (torque cost, hand passive)
-// and torque; N = 50 100; --ipopt sets an option of Ipopt, an integer, a
+// and torque; energy: the energy cost in the smooth form, eps = 1 W; energy-split: in the
+// split form; N = 50 100; --ipopt sets an option of Ipopt, an integer, a
 // number or a string by the look of VALUE, e.g. mu_strategy=adaptive)
 #include "chinup_collocation.hpp"
 #include "chinup_hessian.hpp"
@@ -198,8 +199,8 @@ int main(int argc, char** argv) {
         ipopt[name] = value;
     } else if (a == "--problem" && i + 1 < argc) {
       const std::string p = argv[++i];
-      if (p != "grip" && p != "torque" && p != "energy") {
-        fmt::print(stderr, "collocation_bench: --problem {}: expected grip, torque or energy\n", p);
+      if (p != "grip" && p != "torque" && p != "energy" && p != "energy-split") {
+        fmt::print(stderr, "collocation_bench: --problem {}: expected grip, torque, energy or energy-split\n", p);
         return 2;
       }
       problems.push_back(p);
@@ -226,12 +227,17 @@ int main(int argc, char** argv) {
   const FiniteDifference differences{emitted};
   if (problems.empty()) problems = {"grip", "torque"};
   for (const std::string& problem : problems) {
-    const std::string cost = problem == "grip" ? "torque, hand passive" : problem;
+    const std::string cost = problem == "grip"           ? "torque, hand passive"
+                             : problem == "energy"       ? "energy, smooth (1 W)"
+                             : problem == "energy-split" ? "energy, split"
+                                                         : problem;
     for (const int n : sizes) {
       mbgen::chinup::CollocationSettings s;
       s.intervals = n;
       if (problem == "grip") s.passive = {2};  // hand
-      if (problem == "energy") s.cost = mbgen::CollocationCost::kEnergy;
+      if (problem == "energy" || problem == "energy-split") s.cost = mbgen::CollocationCost::kEnergy;
+      s.energy_form =
+          problem == "energy-split" ? mbgen::CollocationEnergyForm::kSplit : mbgen::CollocationEnergyForm::kSmooth;
       mbgen::CollocationOptions o = mbgen::chinup::collocation_options(model, boundary, s);
       o.ipopt_strings = ipopt;
       o.ipopt_numbers = ipopt_numbers;

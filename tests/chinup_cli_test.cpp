@@ -165,6 +165,12 @@ TEST(ChinupCli, BadCollocationOptionsAreUsageErrors) {
       {"--passive hand", "--passive needs --method collocation"},
       {"--method collocation --hessian bfgs", "--hessian"},
       {"--hessian limited-memory", "--hessian needs --method collocation"},
+      {"--method collocation --cost energy --energy-form abs", "--energy-form"},
+      {"--method collocation --cost torque --energy-form split", "--energy-form needs --cost energy"},
+      {"--energy-form smooth", "--energy-form needs --method collocation"},
+      {"--method collocation --cost energy --power-smoothing 2",
+       "--power-smoothing needs --cost energy --energy-form smooth"},
+      {"--method collocation --cost energy --energy-form smooth --power-smoothing 0", "--power-smoothing: 0 must be"},
   };
   for (const Case& c : cases) {
     const fs::path dir = scratch("chinup_cli_bad_collocation");
@@ -201,12 +207,28 @@ TEST(ChinupCli, SmallCollocationRunWithAPassiveGrip) {
   EXPECT_GT(max_abs(compare.numbers("tau_lq_hand")), 100.0);  // the LQ plan needs a grip moment
 }
 
+// The energy cost on few nodes: the split form and the exact Hessian by default, named in
+// the output, and a plan that does the potential-energy change's work at least.
+TEST(ChinupCli, SmallEnergyRunUsesTheSplitForm) {
+  const fs::path dir = scratch("chinup_cli_collocation_energy");
+  const fs::path out = dir / "out";
+  const auto r =
+      run_mbgen(dir, "chinup --method collocation --cost energy --nodes 10 --samples 100 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("cost energy (split), 10 intervals, exact Hessian"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("LQ plan against collocation (energy (split) cost, 10 intervals)"), std::string::npos) << r.out;
+  const mbgen::CsvTable summary = mbgen::CsvTable::read(out / "chinup_summary.csv");
+  ASSERT_EQ(summary.numbers("E_pos").size(), 1u);
+  EXPECT_GE(summary.numbers("E_pos")[0], summary.numbers("delta_U")[0]);
+}
+
 TEST(ChinupCli, HelpDescribesCollocation) {
   const fs::path dir = scratch("chinup_cli_help_collocation");
   const auto r = run_mbgen(dir, "chinup --help");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* s : {"--method", "--cost", "--nodes", "--passive", "--torque-limit", "--regularization",
-                        "--range-margin", "--power-smoothing", "--hessian", "limited-memory", "compare_moments"})
+                        "--range-margin", "--energy-form", "split", "--power-smoothing", "--hessian", "limited-memory",
+                        "compare_moments"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 

@@ -48,10 +48,18 @@ struct ChinupOptions {
   std::vector<std::string> torque_limits;  ///< NAME=NM items as given
   double regularization = 10.0;
   double range_margin_deg = 30.0;
+  std::string energy_form = "split";  ///< --energy-form: split or smooth
   double power_smoothing = 1.0;
-  std::string hessian;  ///< empty: exact, limited-memory for the energy cost
+  std::string hessian;  ///< empty: exact, limited-memory for the smooth energy cost
   std::vector<CLI::Option*> collocation_only;  ///< options that need --method collocation
+  CLI::Option* energy_form_option = nullptr;      ///< to tell whether it was given
+  CLI::Option* power_smoothing_option = nullptr;  ///< to tell whether it was given
 };
+
+// the cost as the study prints it: "torque", "energy (split)"
+std::string cost_label(const ChinupOptions& o) {
+  return o.cost == "energy" ? fmt::format("energy ({})", o.energy_form) : o.cost;
+}
 
 // --passive and --torque-limit by coordinate name into the settings
 chinup::CollocationSettings collocation_settings(const ChinupOptions& o, const Model& model) {
@@ -97,12 +105,17 @@ chinup::CollocationSettings collocation_settings(const ChinupOptions& o, const M
     throw UsageError(fmt::format("--range-margin: {} must be finite and >= 0", o.range_margin_deg));
   if (!(o.power_smoothing > 0.0) || !std::isfinite(o.power_smoothing))
     throw UsageError(fmt::format("--power-smoothing: {} must be finite and > 0", o.power_smoothing));
+  if (o.energy_form_option->count() > 0 && o.cost != "energy") throw UsageError("--energy-form needs --cost energy");
+  const bool smooth = o.cost == "energy" && o.energy_form == "smooth";
+  if (o.power_smoothing_option->count() > 0 && !smooth)
+    throw UsageError("--power-smoothing needs --cost energy --energy-form smooth");
   s.regularization = o.regularization;
   s.range_margin = o.range_margin_deg * M_PI / 180.0;
+  s.energy_form = o.energy_form == "smooth" ? CollocationEnergyForm::kSmooth : CollocationEnergyForm::kSplit;
   s.power_smoothing = o.power_smoothing;
-  // the energy cost's curvature eps^2 / s^3 spikes where a joint's power crosses 0:
+  // the smooth energy cost's curvature eps^2 / s^3 spikes where a joint's power crosses 0:
   // with the exact Hessian Ipopt did not converge on it in 3000 iterations (bench/RESULTS.md)
-  const std::string hessian = !o.hessian.empty() ? o.hessian : o.cost == "energy" ? "limited-memory" : "exact";
+  const std::string hessian = !o.hessian.empty() ? o.hessian : smooth ? "limited-memory" : "exact";
   s.hessian = hessian == "limited-memory" ? CollocationHessian::kLimitedMemory : CollocationHessian::kExact;
   return s;
 }
@@ -119,13 +132,13 @@ int run_collocation(const ChinupOptions& o, const Model& model, const chinup::Bo
                                p.iteration, p.objective, p.infeasibility);
     return true;
   };
-  std::cerr << fmt::format("mbgen chinup: collocation, cost {}, {} intervals, {} Hessian, from the LQ plan\n", o.cost,
-                           o.nodes, collocation_hessian_name(settings.hessian));
+  std::cerr << fmt::format("mbgen chinup: collocation, cost {}, {} intervals, {} Hessian, from the LQ plan\n",
+                           cost_label(o), o.nodes, collocation_hessian_name(settings.hessian));
   chinup::CollocationRun run;
   try {
     run = chinup::run_collocation(model, boundary, settings);
   } catch (const CollocationError& e) {
-    throw std::runtime_error(fmt::format("collocation (cost {}, {} intervals): {}", o.cost, o.nodes, e.what()));
+    throw std::runtime_error(fmt::format("collocation (cost {}, {} intervals): {}", cost_label(o), o.nodes, e.what()));
   }
   std::cerr << fmt::format(
       "mbgen chinup: ipopt: {} after {} iterations in {:.2f} s; max constraint violation {:.1e}\n",
@@ -139,7 +152,7 @@ int run_collocation(const ChinupOptions& o, const Model& model, const chinup::Bo
   chinup::write_joint_table(o.out, o.subject, model, r);
   chinup::write_summary(o.out, model, {o.subject}, {r});
   chinup::print_run(std::cout, o.subject, model, r);
-  const std::string what = fmt::format("collocation ({} cost, {} intervals)", o.cost, o.nodes);
+  const std::string what = fmt::format("collocation ({} cost, {} intervals)", cost_label(o), o.nodes);
   chinup::print_comparison(std::cout, model, lq, r, what);
   Eigen::Index worst = 0;
   const Eigen::VectorXd dq = (r.trajectory.q - lq_nodes.trajectory.q).cwiseAbs().colwise().maxCoeff();
@@ -147,9 +160,11 @@ int run_collocation(const ChinupOptions& o, const Model& model, const chinup::Bo
   std::cout << fmt::format("  max |q - q_LQ| over the nodes: {:.3e} ({}, {})\n", dq[worst],
                            model.coordinate_names()[static_cast<std::size_t>(worst)],
                            model.coordinate_joint(static_cast<int>(worst)).type == JointType::kRevolute ? "rad" : "m");
-  std::cout << fmt::format("  ipopt: {}, {} iterations, {:.2f} s, max constraint violation {:.1e}\n",
+  std::cout << fmt::format("  ipopt: {}, {} iterations, {:.2f} s, max constraint violation {:.1e}, {} Hessian, "
+                           "cost {}\n",
                            run.solution.status, run.solution.iterations, run.seconds,
-                           run.solution.constraint_violation);
+                           run.solution.constraint_violation, collocation_hessian_name(settings.hessian),
+                           cost_label(o));
   chinup::plot_comparison(o.out, o.subject, model, lq_nodes, lq, r, "collocation");
   chinup::write_file_list(o.out, o.subject, false);
   std::cerr << fmt::format("mbgen chinup: wrote CSV and PNG files under {}/\n", o.out);
@@ -334,8 +349,8 @@ void add_chinup_command(CLI::App& app, int& result) {
       ->capture_default_str();
   o->collocation_only.push_back(
       cmd->add_option("--cost", o->cost,
-                      "collocation cost: torque (int sum_hinges tau_i^2 dt), energy (int sum_i sqrt(P_i^2 + eps^2) dt, "
-                      "a smooth E_abs) or acceleration (the LQ cost 1/2 int qdd^T qdd dt)")
+                      "collocation cost: torque (int sum_hinges tau_i^2 dt), energy (E_abs = int sum_i |P_i| dt, "
+                      "see --energy-form) or acceleration (the LQ cost 1/2 int qdd^T qdd dt)")
           ->check(CLI::IsMember({"torque", "energy", "acceleration"}))
           ->capture_default_str());
   o->collocation_only.push_back(
@@ -357,14 +372,24 @@ void add_chinup_command(CLI::App& app, int& result) {
                       "each hinge stays within its boundary values widened by this many degrees (the bar slides "
                       "stay at the bar)")
           ->capture_default_str());
-  o->collocation_only.push_back(
-      cmd->add_option("--power-smoothing", o->power_smoothing, "eps of the energy cost (W)")->capture_default_str());
+  o->energy_form_option =
+      cmd->add_option("--energy-form", o->energy_form,
+                      "form of the energy cost: split (P_i = p+_i - p-_i with p+-_i >= 0 as extra variables and "
+                      "rows, cost int sum_i (p+_i + p-_i) dt: E_abs exactly; 37 Ipopt iterations at N = 50) or "
+                      "smooth (int sum_i sqrt(P_i^2 + eps^2) dt, see --power-smoothing; 615 iterations)")
+          ->check(CLI::IsMember({"split", "smooth"}))
+          ->capture_default_str();
+  o->collocation_only.push_back(o->energy_form_option);
+  o->power_smoothing_option =
+      cmd->add_option("--power-smoothing", o->power_smoothing, "eps of the smooth energy cost (W)")
+          ->capture_default_str();
+  o->collocation_only.push_back(o->power_smoothing_option);
   o->collocation_only.push_back(
       cmd->add_option("--hessian", o->hessian,
                       "Hessian of the Lagrangian for Ipopt: exact (second derivatives of the cost and, by automatic "
                       "differentiation of the emitted derivatives, of the dynamics; the default) or limited-memory "
                       "(Ipopt's quasi-Newton approximation: about ten times the iterations on the torque cost; the "
-                      "default for the energy cost, on which Ipopt does not converge with the exact one)")
+                      "default for the smooth energy cost, on which Ipopt does not converge with the exact one)")
           ->check(CLI::IsMember({"exact", "limited-memory"})));
   cmd->footer(
       "Presets of the shipped models/chinup14.yaml (both reach the same final posture, the paper's\n"
@@ -387,7 +412,9 @@ void add_chinup_command(CLI::App& app, int& result) {
       "--method collocation plans the chin-up by trapezoidal direct collocation on N intervals\n"
       "(second order) with Ipopt: q, qd, qdd, tau at the nodes, tau = inverse dynamics at every\n"
       "node, exact derivatives and Hessian (--hessian limited-memory, the default for --cost\n"
-      "energy: Ipopt's quasi-Newton approximation); initial guess: the LQ plan.\n"
+      "energy --energy-form smooth: Ipopt's quasi-Newton approximation); initial guess: the LQ plan.\n"
+      "The energy cost is E_abs itself in the split form (the default: per node and joint\n"
+      "P = p+ - p- with p+, p- >= 0) or sqrt(P^2 + eps^2) per joint in the smooth form.\n"
       "It writes the LQ run's files for the collocation plan (rows: the nodes), and the LQ plan\n"
       "against it: a table on stdout, chinup_S_compare.csv, chinup_S_compare_moments.png and\n"
       "chinup_S_compare_powers.png. Progress (every 10th Ipopt iteration) goes to stderr. Example:\n"

@@ -71,6 +71,7 @@ CollocationOptions collocation_options(const Model& model, const Boundary& b, co
   o.passive = s.passive;
   o.tau_limit = s.tau_limit;
   o.acceleration_regularization = s.regularization;
+  o.energy_form = s.energy_form;
   o.power_smoothing = s.power_smoothing;
   o.hessian = s.hessian;
   o.progress = s.progress;

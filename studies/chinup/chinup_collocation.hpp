@@ -22,6 +22,8 @@ struct CollocationSettings {
   /// slides (the bar) between their boundary values, i.e. the hands stay on the bar.
   double range_margin = 30.0 * M_PI / 180.0;
   double regularization = 10.0;  ///< CollocationOptions::acceleration_regularization
+  /// CollocationOptions::energy_form; the study's default is the split form (bench/RESULTS.notes.md)
+  CollocationEnergyForm energy_form = CollocationEnergyForm::kSplit;
   double power_smoothing = 1.0;  ///< CollocationOptions::power_smoothing, W
   CollocationHessian hessian = CollocationHessian::kExact;  ///< CollocationOptions::hessian
   std::function<bool(const CollocationProgress&)> progress{};
