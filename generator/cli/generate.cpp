@@ -1,5 +1,6 @@
-// `mbgen generate MODEL --out DIR [--constraints FILE]`: emit the closed-form
-// dynamics headers (and the constraint terms of a constraints file).
+// `mbgen generate MODEL --out DIR [--constraints FILE] [--instances]`: emit the
+// closed-form dynamics headers (and the constraint terms of a constraints file, and
+// one translation unit per function with its double instance).
 #include "cli.hpp"
 
 #include "constraint_io.hpp"
@@ -61,6 +62,7 @@ struct GenerateCliOptions {
   double snap_angles = 0.0;
   std::string derivatives = "auto";
   std::string dynamics = "auto";
+  bool instances = false;
 };
 
 int run_generate(const GenerateCliOptions& o) {
@@ -107,6 +109,7 @@ int run_generate(const GenerateCliOptions& o) {
                                  o.dynamics == "auto" ? "" : ", dynamics " + o.dynamics);
   g.progress = [](const std::string& line) { std::cerr << "mbgen generate: " << line << "\n"; };
   g.max_temporaries = o.max_temporaries;
+  g.instances = o.instances;
   g.interrupted = [] { return g_signal != 0; };
 
   const std::vector<GeneratedFile> files = generate_headers(model, g);
@@ -143,6 +146,12 @@ void add_generate_command(CLI::App& app, int& result) {
                   "tree; unrolled or loop: that form for all")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "unrolled", "loop"}));
+  cmd->add_flag("--instances", opts->instances,
+               "also write OUT/ID/instances/FUNCTION.cpp, one translation unit per function holding its explicit "
+               "instantiation for double vectors (Eigen::Matrix<double, kDof, 1>) and parameters: compile them "
+               "(in parallel) into a library and define MBGEN_SEPARATE_ID (ID in upper case) where the headers "
+               "are included, and calls with those types use them instead of compiling their own "
+               "(mbgen_add_model SEPARATE does this); the headers are the same with or without");
   cmd->add_option("--templates", opts->templates, "templates folder (default: the installed or source templates/)");
   cmd->add_option("--max-temporaries", opts->max_temporaries,
                   "expression-size limit: most intermediate quantities the derivation may create")

@@ -57,7 +57,15 @@ struct Signature {
   std::string args;
   std::string docs;             ///< \tparam and \param lines
   std::string prologue;         ///< using S = ..., the static_asserts and the size check
+  /// the spellings of the types above (template parameters, scalars) and the type each
+  /// stands for in the double instance, in the order to bind them (bind_types)
+  std::vector<std::pair<std::string, std::string>> double_types;
 };
+
+// The double instance's vector type of input `in`.
+std::string double_vector(const std::string& in) {
+  return fmt::format("Eigen::Matrix<double, {}, 1>", in == "pi" ? "kInertialParameters" : "kDof");
+}
 
 // Vector inputs are any Eigen vector expressions (Matrix, Map, segment, column) of
 // kDof entries with one scalar type, q's; with parameters S is the common type of
@@ -75,6 +83,7 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
       sig.template_params = "class S = double";
       sig.scalar = "S";
       sig.docs = "/// \\tparam S: the result's scalar type, double unless given";
+      sig.double_types = {{"S", "double"}};
       return sig;
     }
     sig.template_params = "class P";
@@ -82,6 +91,7 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
     sig.args = "const Parameters<P>& p";
     sig.docs = "/// \\tparam P: the parameters' scalar type, and the result's\n/// \\param " + input_docs().at("p");
     sig.prologue = "  using S = P;\n";
+    sig.double_types = {{"P", "double"}};
     return sig;
   }
   const std::string sq = vectors.empty() ? "S" : "typename DerivedQ::Scalar";
@@ -91,6 +101,13 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
   if (symbolic) params.emplace_back(vectors.empty() ? "class P = double" : "class P");
   for (std::size_t i = 0; i < params.size(); ++i) sig.template_params += (i ? ", " : "") + params[i];
   sig.scalar = symbolic && !vectors.empty() ? "detail::CommonScalar<" + sq + ", P>" : sq;
+  // the compound spellings first, as they contain the template parameters' names
+  // (t's type when no vector gives S, then the common scalar)
+  if (vectors.empty()) sig.double_types.emplace_back("std::enable_if_t<true, S>", "double");
+  if (sig.scalar != sq) sig.double_types.emplace_back(sig.scalar, "double");
+  sig.double_types.emplace_back(sq, "double");
+  for (const std::string& v : vectors) sig.double_types.emplace_back(derived_type(v), double_vector(v));
+  if (symbolic) sig.double_types.emplace_back("P", "double");
 
   std::vector<std::string> inputs = spec.inputs;
   if (symbolic) inputs.emplace_back("p");
@@ -143,6 +160,50 @@ Signature signature(const FunctionSpec& spec, ParamMode mode) {
   sig.prologue += fmt::format("  eigen_assert({} && \"{}: {} must have kDof entries\");\n", sizes, spec.name,
                               vectors.size() > 1 ? "the vectors" : "q");
   return sig;
+}
+
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// `text` with each spelling of `types`, in turn, replaced by its type where it stands
+// whole: not inside a longer name, nor after `::`
+std::string bind_types(std::string text, const std::vector<std::pair<std::string, std::string>>& types) {
+  for (const auto& [spelling, type] : types) {
+    std::string bound;
+    std::size_t done = 0;
+    for (std::size_t at = text.find(spelling); at != std::string::npos; at = text.find(spelling, at + 1)) {
+      const std::size_t end = at + spelling.size();
+      const bool starts = at == 0 || !(is_name_char(text[at - 1]) || text[at - 1] == ':');
+      const bool ends = end == text.size() || !is_name_char(text[end]);
+      if (!starts || !ends || at < done) continue;
+      bound.append(text, done, at - done);
+      bound += type;
+      done = end;
+    }
+    text = bound + text.substr(done);
+  }
+  return text;
+}
+
+// The explicit instantiation of the function `name` for double, `template R name(args);`:
+// its return type and arguments as the template spells them, with the template
+// parameters bound (vector inputs Eigen::Matrix<double, kDof, 1>, pi of
+// kInertialParameters entries, S and P double). A parameter that no argument deduces
+// (S of a function of t alone or of nothing) is given: name<double>.
+std::string double_instance(const Signature& sig, const std::string& return_type, const std::string& name) {
+  std::vector<std::string> given, pending;
+  for (std::size_t from = 0; from < sig.template_params.size();) {
+    const std::size_t comma = std::min(sig.template_params.find(", ", from), sig.template_params.size());
+    const std::string param = sig.template_params.substr(from, comma - from);  // class X or class X = double
+    const std::string id = param.substr(6, param.find(' ', 6) - 6);
+    pending.push_back(bind_types(id, sig.double_types));
+    if (sig.args.find("<" + id + ">") == std::string::npos) {  // not deduced from MatrixBase<X> or Parameters<X>
+      given.insert(given.end(), pending.begin(), pending.end());
+      pending.clear();
+    }
+    from = comma + 2;
+  }
+  return fmt::format("template {} {}{}({});", bind_types(return_type, sig.double_types), name,
+                     given.empty() ? "" : fmt::format("<{}>", fmt::join(given, ", ")), bind_types(sig.args, sig.double_types));
 }
 
 std::string ops_text(const OpCount& o) {
@@ -270,7 +331,13 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
   }
   OpCount ops = body.ops;
   ops += in_template;
-  return {spec.name, spec.file, ops, fill_template(tpl.at(file), values, file)};
+  std::string code = fill_template(tpl.at(file), values, file);
+  // the instance names the function as it is declared: every template must spell it so
+  const std::string& return_type = values.at("RETURN_TYPE");
+  if (code.find(fmt::format("template <{}>\n{} {}({}) {{", sig.template_params, return_type, spec.name, sig.args)) ==
+      std::string::npos)
+    throw std::logic_error("emit: " + file + " does not declare " + spec.name + " from its signature");
+  return {spec.name, spec.file, ops, std::move(code), double_instance(sig, return_type, spec.name)};
 }
 
 std::string parameters_block(const Model& model, const std::string& parameters_template) {
@@ -297,6 +364,12 @@ std::string parameters_block(const Model& model, const std::string& parameters_t
 
 
 }  // namespace
+
+std::string separate_macro(const std::string& name) {
+  std::string macro = "MBGEN_SEPARATE_" + name;
+  for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return macro;
+}
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || s.size() > 64) return false;
@@ -450,16 +523,21 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     all.push_back(&f);
     if (std::find(file_order.begin(), file_order.end(), f.file) == file_order.end()) file_order.push_back(f.file);
   }
+  const std::string separate = separate_macro(options.name);
   for (const std::string& file : file_order) {
     std::vector<const EmittedFunction*> in_file;
-    std::string code;
+    std::string code, externs;
     for (const EmittedFunction& f : functions)
       if (f.file == file) {
         in_file.push_back(&f);
         code += (code.empty() ? "" : "\n") + f.code;
+        externs += (externs.empty() ? "extern " : "\nextern ") + f.instance;
       }
-    const std::map<std::string, std::string> values{
-        {"BANNER", banner(in_file)}, {"MODEL", options.name}, {"FUNCTIONS", code}};
+    const std::map<std::string, std::string> values{{"BANNER", banner(in_file)},
+                                                    {"MODEL", options.name},
+                                                    {"FUNCTIONS", code},
+                                                    {"SEPARATE", separate},
+                                                    {"EXTERN_INSTANCES", externs}};
     files.push_back({dir + file + ".hpp", fill_template(tpl["quantity.hpp.in"], values, "quantity.hpp.in")});
     includes += fmt::format("#include \"{}{}.hpp\"\n", dir, file);
   }
@@ -467,6 +545,14 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   files.insert(files.begin(), {options.name + ".hpp", fill_template(tpl["umbrella.hpp.in"],
                                                                      {{"BANNER", banner(all)}, {"MODEL", options.name}, {"INCLUDES", includes}},
                                                                      "umbrella.hpp.in")});
+  // one translation unit per function: its explicit instantiation for double
+  if (options.instances)
+    for (const EmittedFunction& f : functions)
+      files.push_back({dir + "instances/" + f.name + ".cpp",
+                       fill_template(tpl["instance.cpp.in"],
+                                     {{"BANNER", banner({&f})}, {"MODEL", options.name}, {"NAME", f.name},
+                                      {"FILE", f.file}, {"SEPARATE", separate}, {"INSTANCE", f.instance}},
+                                     "instance.cpp.in")});
   return files;
 }
 
@@ -496,8 +582,8 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
   // templates, read once; their bytes go into the banner hash
   // (the derivative functions' form depends on the derived inverse dynamics: all their templates)
   const std::vector<std::string> template_names{
-      "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "function.in", "array_function.in",
-      "struct_function.in",
+      "umbrella.hpp.in", "model_info.hpp.in", "parameters.in", "quantity.hpp.in", "instance.cpp.in", "function.in",
+      "array_function.in", "struct_function.in",
       forward_dynamics_template(model.mimics.empty() ? model : MimicSystem::factor_tree_of(model)),
       "forward_dynamics_derivatives.in",
       "forward_dynamics_derivatives_loop.in", "inverse_dynamics_derivatives_loop.in", "regressor_loop.in"};

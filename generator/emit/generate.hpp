@@ -39,6 +39,9 @@ struct GenerateOptions {
   std::string constraints_text;       ///< the constraints file's bytes, hashed into the banner
   DerivativeChoice derivatives = DerivativeChoice::kAuto;  ///< form of the derivative functions
   LoopChoice dynamics = LoopChoice::kAuto;  ///< form of M, V, G, tau, bias, Kane's a, forward dynamics
+  /// also ID/instances/<function>.cpp for every function: its explicit instantiation for double
+  /// (the headers are the same bytes either way)
+  bool instances = false;
 };
 
 struct GeneratedFile {
@@ -52,12 +55,20 @@ struct EmittedFunction {
   std::string file;  ///< per-quantity header stem
   OpCount ops;
   std::string code;  ///< the whole function, from the function template
+  /// its explicit instantiation for double vectors and parameters, `template R name(args);`
+  std::string instance;
 };
+
+/// The macro that makes the quantity headers of model `name` declare their functions'
+/// double instances extern (compiled in ID/instances/*.cpp): MBGEN_SEPARATE_ and the
+/// name in upper case.
+std::string separate_macro(const std::string& name);
 
 /// True for a valid C++ identifier that is safe as a file name.
 bool is_identifier(const std::string& s);
 
-/// Derives and emits every header in memory; with constraint rows also
+/// Derives and emits every header in memory (and with options.instances one
+/// translation unit per function, ID/instances/<function>.cpp); with constraint rows also
 /// ID/constraints.hpp (constraint_phi, constraint_jacobian, constraint_bias,
 /// constraint_phi_t, constraint_phi_tt). Throws ModelError (naming
 /// options.model_file_name) when the model has more than kMaxGenerateDof
