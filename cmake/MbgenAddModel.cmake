@@ -1,7 +1,8 @@
 # mbgen_add_model(<target> MODEL <file> [NAME <id>] [PARAMS numeric|symbolic]
 #                 [SUBJECT <s>] [GRAVITY <x> <y> <z>] [CONSTRAINTS <file>]
 #                 [INERTIA strict|lenient] [SNAP_ANGLES <tol>]
-#                 [DERIVATIVES auto|unrolled|loop] [DYNAMICS auto|unrolled|loop] [SLEEF])
+#                 [DERIVATIVES auto|unrolled|loop] [DYNAMICS auto|unrolled|loop] [SLEEF]
+#                 [SEPARATE])
 #
 # Runs `mbgen generate` on <file> at build time and gives an INTERFACE library
 # <target> whose include directory holds <id>.hpp and <id>/*.hpp (written to
@@ -23,6 +24,19 @@
 # The macro changes the emitted inline functions, so every translation unit that
 # includes the headers must agree on it: set it on the target, as here.
 #
+# SEPARATE compiles the functions once each, in parallel, instead of in every
+# translation unit that calls them: `mbgen generate --instances` also writes
+# <id>/instances/<function>.cpp, one explicit instantiation for double per
+# function, which become the STATIC library <target>_instances, and <target>
+# defines MBGEN_SEPARATE_<ID> (<id> in upper case) and links that library. With
+# the macro the headers declare those instances extern, so a call whose vectors
+# are Eigen::Matrix<double, kDof, 1> (pi: kInertialParameters entries), with
+# double parameters and t, compiles to a call; other argument types (Map,
+# VectorXd, segments, AutoDiff) still instantiate the function where it is
+# called. <target>_instances is compiled with the project's flags; give it
+# others with target_compile_options (under SLEEF it needs the AVX2 flags of the
+# code that calls it).
+#
 # Needs the executable target named by the global property
 # MBGEN_GENERATOR_TARGET (mbgen's own build: mbgen_generator), else mbgen::mbgen
 # (imported by find_package(mbgen)), and the global property MBGEN_TEMPLATES_DIR
@@ -30,7 +44,7 @@
 include_guard(GLOBAL)
 
 function(mbgen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES;DERIVATIVES;DYNAMICS" "GRAVITY")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLEEF;SEPARATE" "MODEL;NAME;PARAMS;SUBJECT;CONSTRAINTS;INERTIA;SNAP_ANGLES;DERIVATIVES;DYNAMICS" "GRAVITY")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mbgen_add_model(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -110,12 +124,29 @@ function(mbgen_add_model target)
 
   # The umbrella header stands for the whole set: mbgen rewrites every file of
   # the model in one run, and the set of quantity headers is the generator's
-  # business, so they are not listed one by one.
+  # business, so they are not listed one by one. The instances are sources of
+  # <target>_instances, so they are listed: one per function `mbgen generate`
+  # emits (generator/emit/generate.cpp, function_specs.cpp; GenerateCli.Instances*
+  # in tests/generate_cli_test.cpp holds the generator to this list).
   set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/mbgen_models/${target}")
   set(umbrella "${out_dir}/${id}.hpp")
+  set(instances)
+  if(arg_SEPARATE)
+    set(functions mass_matrix coriolis gravity inverse_dynamics bias forward_dynamics kane_a kane_b kane_c kane_f
+      body_poses com_positions angular_velocities com_velocities angular_accelerations com_accelerations
+      com_jacobians angular_jacobians inverse_dynamics_directional inverse_dynamics_from_parameters
+      inverse_dynamics_derivatives forward_dynamics_derivatives regressor inertial_parameters)
+    if(arg_CONSTRAINTS)
+      list(APPEND functions constraint_phi constraint_jacobian constraint_bias constraint_phi_t constraint_phi_tt)
+    endif()
+    foreach(function IN LISTS functions)
+      list(APPEND instances "${out_dir}/${id}/instances/${function}.cpp")
+    endforeach()
+    list(APPEND options --instances)
+  endif()
   file(GLOB template_files CONFIGURE_DEPENDS "${templates}/*.in")
   add_custom_command(
-    OUTPUT "${umbrella}"
+    OUTPUT "${umbrella}" ${instances}
     COMMAND ${CMAKE_COMMAND} -E rm -rf "${out_dir}/${id}"
     COMMAND ${generator} generate "${model}" --out "${out_dir}" ${options}
     DEPENDS "${model}" ${constraints} ${template_files} ${generator}
@@ -135,5 +166,21 @@ function(mbgen_add_model target)
     endif()
     target_compile_definitions(${target} INTERFACE MBGEN_USE_SLEEF)
     target_link_libraries(${target} INTERFACE PkgConfig::SLEEF)
+  endif()
+  if(arg_SEPARATE)
+    # the instances see the headers as their callers do (macros, SLEEF); with the
+    # macro they call each other's instances too (regressor: inverse_dynamics_from_parameters)
+    string(TOUPPER "MBGEN_SEPARATE_${id}" separate)
+    add_library(${target}_instances STATIC ${instances})
+    add_dependencies(${target}_instances ${target}_headers)
+    target_link_libraries(${target}_instances PUBLIC Eigen3::Eigen)
+    target_compile_features(${target}_instances PUBLIC cxx_std_17)
+    target_compile_definitions(${target}_instances PRIVATE ${separate})
+    if(arg_SLEEF)
+      target_compile_definitions(${target}_instances PRIVATE MBGEN_USE_SLEEF)
+      target_link_libraries(${target}_instances PUBLIC PkgConfig::SLEEF)
+    endif()
+    target_compile_definitions(${target} INTERFACE ${separate})
+    target_link_libraries(${target} INTERFACE ${target}_instances)
   endif()
 endfunction()

@@ -97,6 +97,19 @@ target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_loop)
 mbgen_add_model(mbgen_tree7_sym_loop MODEL models/random_tree7.urdf NAME tree7_sym_loop PARAMS symbolic
   DERIVATIVES loop DYNAMICS loop)
 target_link_libraries(mbgen_tests PRIVATE mbgen_tree7_sym_loop)
+# and with SEPARATE, the functions' double instances compiled in parallel in a library of
+# their own: generated_separate_test calls them and compares with tree7, tree7_sym and
+# arm3d_every_kind bit for bit
+mbgen_add_model(mbgen_tree7_separate MODEL models/random_tree7.urdf NAME tree7_separate SEPARATE)
+mbgen_add_model(mbgen_tree7_sym_separate MODEL models/random_tree7.urdf NAME tree7_sym_separate PARAMS symbolic
+  SEPARATE)
+mbgen_add_model(mbgen_arm3d_every_kind_separate MODEL ${PROJECT_SOURCE_DIR}/models/arm3d.urdf
+  NAME arm3d_every_kind_separate CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/arm3d_every_kind.constraints.yaml
+  SEPARATE)
+foreach(m tree7_separate tree7_sym_separate arm3d_every_kind_separate)
+  target_link_libraries(mbgen_${m}_instances PRIVATE mbgen_warnings)
+  target_link_libraries(mbgen_tests PRIVATE mbgen_${m})
+endforeach()
 # These instantiate the large emitted derivative functions for many models, in double and
 # with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
 # compiler error in gimple_duplicate_bb on one), seconds at -O0, where they still run in

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -259,6 +260,59 @@ TEST(GenerateCli, ConstraintsFileEntersTheBannerAndTheHash) {
   EXPECT_FALSE(fs::exists(without / "constraints.hpp"));
   EXPECT_NE(slurp(without / "model_info.hpp").find("kConstraints = 0;"), std::string::npos);
   EXPECT_EQ(slurp(without.parent_path() / "arm2.hpp").find("constraint"), std::string::npos);
+}
+
+// --instances adds ID/instances/FUNCTION.cpp, one per function (the five constraint_*
+// with --constraints), each defining the instance its header declares extern, and
+// leaves every other file as it is without the flag.
+TEST(GenerateCli, InstancesAreOneTranslationUnitPerFunctionBesideTheSameHeaders) {
+  const fs::path dir = scratch("generate_cli_instances");
+  const fs::path rows = write(dir / "tip.constraints.yaml",
+                              "constraints:\n  - {name: tip, type: point_on_plane, body: link2, point: [0.5, 0, 0], "
+                              "normal: [1, 0, 0], offset: 0.5}\n");
+  const std::string args = "generate " + shell_quoted(kArm2) + " --constraints " + shell_quoted(rows) + " --out ";
+  const auto plain = mbgen::test::run_generator(dir, args + shell_quoted(dir / "plain"));
+  const auto with = mbgen::test::run_generator(dir, args + shell_quoted(dir / "with") + " --instances");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  ASSERT_EQ(with.code, 0) << with.err;
+  std::set<fs::path> headers, instances;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir / "with")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path relative = fs::relative(e.path(), dir / "with");
+    (relative.parent_path() == "arm2/instances" ? instances : headers).insert(relative);
+  }
+  for (const fs::path& h : headers) EXPECT_EQ(slurp(dir / "with" / h), slurp(dir / "plain" / h)) << h;
+  EXPECT_EQ(count_files(dir / "plain"), static_cast<int>(headers.size()));
+
+  const std::vector<std::string> functions{
+      "mass_matrix", "coriolis", "gravity", "inverse_dynamics", "bias", "forward_dynamics", "kane_a", "kane_b",
+      "kane_c", "kane_f", "body_poses", "com_positions", "angular_velocities", "com_velocities",
+      "angular_accelerations", "com_accelerations", "com_jacobians", "angular_jacobians",
+      "inverse_dynamics_directional", "inverse_dynamics_from_parameters", "inverse_dynamics_derivatives",
+      "forward_dynamics_derivatives", "regressor", "inertial_parameters", "constraint_phi", "constraint_jacobian",
+      "constraint_bias", "constraint_phi_t", "constraint_phi_tt"};  // as cmake/MbgenAddModel.cmake lists them
+  std::set<fs::path> expected;
+  for (const std::string& f : functions) expected.insert(fs::path("arm2/instances") / (f + ".cpp"));
+  EXPECT_EQ(instances, expected);
+  // each extern declaration of a header is the definition of one instance file, which includes that header
+  std::size_t externs = 0;
+  for (const fs::path& h : headers) {
+    const std::string text = slurp(dir / "with" / h);
+    const bool quantity = h.filename() != "model_info.hpp" && h.filename() != "arm2.hpp";
+    EXPECT_EQ(text.find("#ifdef MBGEN_SEPARATE_ARM2\n") != std::string::npos, quantity) << h;
+    const std::string marker = "\nextern template ";
+    for (std::size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) {
+      const std::string declaration = text.substr(at + 8, text.find('\n', at + 1) - at - 8);
+      std::string head = declaration.substr(0, declaration.find('('));  // template R name or template R name<double>
+      if (head.back() == '>') head.erase(head.rfind('<'));
+      const std::string function = head.substr(head.rfind(' ') + 1);
+      const std::string instance = slurp(dir / "with" / "arm2" / "instances" / (function + ".cpp"));
+      EXPECT_NE(instance.find("\n" + declaration + "\n"), std::string::npos) << declaration;
+      EXPECT_NE(instance.find("#include \"../" + h.filename().string() + "\"\n"), std::string::npos) << function;
+      ++externs;
+    }
+  }
+  EXPECT_EQ(externs, functions.size());
 }
 
 }  // namespace
