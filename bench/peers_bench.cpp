@@ -318,9 +318,12 @@ void add_sleef(const Peers& p) {
 }
 #endif
 
-Peers& peers_for(const std::string& path) {
+// snap_angles: LoadOptions::snap_angles (the peers of a model generated with --snap-angles)
+Peers& peers_for(const std::string& path, double snap_angles = 0.0) {
   auto p = std::make_unique<Peers>();
-  p->model = load_model(path);
+  LoadOptions load;
+  load.snap_angles = snap_angles;
+  p->model = load_model(path, load);
   p->states = random_states(p->model);
   p->kdl = std::make_unique<KdlPeer>(p->model);
   p->mujoco = std::make_unique<MujocoPeer>(p->model);
@@ -345,9 +348,11 @@ void register_all() {
   add_model<Generated_chain16>("chain16", "mbgen", peers_for(chains + "/chain16.urdf"), true);
   add_model<Generated_chain32>("chain32", "mbgen", peers_for(chains + "/chain32.urdf"), true);
   add_model<Generated_tree44>("tree44", "mbgen", peers_for(src + "/bench/models/tree44.urdf"), true);
-  Peers& humanoid = peers_for(src + "/bench/models/humanoid44.urdf");
-  add_model<Generated_humanoid44>("humanoid44", "mbgen", humanoid, true);
-  add_model<Generated_humanoid44_snap>("humanoid44", "mbgen_snap", humanoid, false);
+  add_model<Generated_humanoid44>("humanoid44", "mbgen", peers_for(src + "/bench/models/humanoid44.urdf"), true);
+  // the snapped model is another model (its rotations differ by up to 1e-5): cross-checked against
+  // peers of the snapped model, timed against those of the file as given (the same work for them)
+  add_model<Generated_humanoid44_snap>("humanoid44", "mbgen_snap", peers_for(src + "/bench/models/humanoid44.urdf", 1e-4),
+                                       false);
 }
 
 bool report_agreement() {
