@@ -260,7 +260,13 @@ def targets(out, r, variants):
                 worst = min(p[0] / mine[0] for p in peers)
                 out.append("| [%s] stretch: chinup14 %s >= 10x every peer (%s) | smallest speed-up %.1fx | %s |" % (
                     v, q, label, worst, "yes" if worst >= 10 else "**no**"))
-        # issue 18: large trees against MuJoCo's full pipeline (mj_inverse, CRB + fullM, mj_forward)
+    # issue 18: large trees against MuJoCo's full pipeline (mj_inverse, CRB + fullM, mj_forward),
+    # from their own run of peers_bench (results/peers_large.json)
+    large = os.path.join(r, "peers_large.json")
+    if os.path.exists(large):
+        _, t = load_bench(large)
+        flags = open(os.path.join(r, "flags_large.txt")).read().strip()
+        load = open(os.path.join(r, "load_large.txt")).read().strip().replace("\n", " -> ")
         for m in ("tree44", "humanoid44"):
             for impl in ("mbgen", "mbgen_snap"):
                 for q, goal in (("ID", 10), ("M", 5), ("FD", 5)):
@@ -268,9 +274,10 @@ def targets(out, r, variants):
                     if not a or not b:
                         continue
                     x = b[0] / a[0]
-                    out.append("| [%s] %s%s %s >= %dx MuJoCo full pipeline | %.1fx (%.2f vs %.2f us) | %s |" % (
-                        v, m, " (--snap-angles)" if impl == "mbgen_snap" else "", q, goal, x, a[0] / 1e3, b[0] / 1e3,
+                    out.append("| [large] %s%s %s >= %dx MuJoCo full pipeline | %.1fx (%.2f vs %.2f us) | %s |" % (
+                        m, " (--snap-angles)" if impl == "mbgen_snap" else "", q, goal, x, a[0] / 1e3, b[0] / 1e3,
                         "yes" if x >= goal else "**no**"))
+        out.append("| [large] (the run) | %s; load %s | |" % (flags, load))
     chains = sorted((row for row in g["generate"] if row["kind"] == "planar chain"), key=lambda x: x["dof"])
     worst = max(flops(c["ops"]["inverse_dynamics"]) / c["dof"] for c in chains)
     out.append("| emitted ID <= 40 flops/dof, planar chains | max %.1f (trig not counted) | %s |" % (worst, "yes" if worst <= 40 else "**no**"))
