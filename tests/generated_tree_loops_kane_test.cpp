@@ -4,6 +4,7 @@
 // with `--dynamics loop`, against the unrolled functions of the same model at seeded
 // random states; Kane's (b + c) qd against the Newton-Euler coriolis; and the documented
 // operation counts against what one call does.
+#include "counting_scalar.hpp"
 #include "paths.hpp"
 #include "tolerances.hpp"
 
@@ -18,38 +19,9 @@
 #include <regex>
 #include <string>
 
-namespace {
-
-// A scalar that counts what is done with it, for the "Operations:" lines (no division: the
-// functions do none).
-struct Ops {
-  long add = 0, mul = 0, div = 0, trig = 0;
-};
-Ops g_ops;
-
-struct Counted {
-  double v = 0.0;
-  Counted() = default;
-  explicit Counted(double x) : v(x) {}
-};
-Counted operator+(Counted a, Counted b) { return ++g_ops.add, Counted(a.v + b.v); }
-Counted operator-(Counted a, Counted b) { return ++g_ops.add, Counted(a.v - b.v); }
-Counted operator*(Counted a, Counted b) { return ++g_ops.mul, Counted(a.v * b.v); }
-Counted operator-(Counted a) { return Counted(-a.v); }  // a sign, which the emitter does not count either
-Counted& operator+=(Counted& a, Counted b) { return a = a + b; }
-Counted sin(Counted a) { return ++g_ops.trig, Counted(std::sin(a.v)); }
-Counted cos(Counted a) { return ++g_ops.trig, Counted(std::cos(a.v)); }
-
-}  // namespace
-
-template <>
-struct Eigen::NumTraits<Counted> : Eigen::GenericNumTraits<double> {
-  using Real = Counted;
-  using NonInteger = Counted;
-  using Nested = Counted;
-  using Literal = Counted;
-  enum { RequireInitialization = 1 };
-};
+using mbgen::test::Counted;
+using mbgen::test::g_ops;
+using mbgen::test::Ops;
 
 namespace {
 

@@ -5,6 +5,7 @@
 // the same model (tree7, tree7_sym: the symbolic CRBA and Newton-Euler passes) at seeded
 // random states, also with changed parameters; and the documented operation counts
 // against what one call does.
+#include "counting_scalar.hpp"
 #include "test_state.hpp"
 #include "tolerances.hpp"
 
@@ -23,41 +24,8 @@
 #include <sstream>
 #include <string>
 
-namespace {
-
-// A scalar that counts what is done with it, for the "Operations:" line.
-struct Ops {
-  long add = 0, mul = 0, div = 0, trig = 0;
-};
-Ops g_ops;
-
-struct Counted {
-  double v = 0.0;
-  Counted() = default;
-  explicit Counted(double x) : v(x) {}
-};
-Counted operator+(Counted a, Counted b) { return ++g_ops.add, Counted(a.v + b.v); }
-Counted operator-(Counted a, Counted b) { return ++g_ops.add, Counted(a.v - b.v); }
-Counted operator*(Counted a, Counted b) { return ++g_ops.mul, Counted(a.v * b.v); }
-Counted operator/(Counted a, Counted b) { return ++g_ops.div, Counted(a.v / b.v); }
-Counted operator-(Counted a) { return Counted(-a.v); }  // a sign, which the emitter does not count either
-Counted& operator+=(Counted& a, Counted b) { return a = a + b; }
-Counted& operator-=(Counted& a, Counted b) { return a = a - b; }
-Counted& operator*=(Counted& a, Counted b) { return a = a * b; }
-bool operator>(Counted a, Counted b) { return a.v > b.v; }
-Counted sin(Counted a) { return ++g_ops.trig, Counted(std::sin(a.v)); }
-Counted cos(Counted a) { return ++g_ops.trig, Counted(std::cos(a.v)); }
-
-}  // namespace
-
-template <>
-struct Eigen::NumTraits<Counted> : Eigen::GenericNumTraits<double> {
-  using Real = Counted;
-  using NonInteger = Counted;
-  using Nested = Counted;
-  using Literal = Counted;
-  enum { RequireInitialization = 1 };
-};
+using mbgen::test::Counted;
+using mbgen::test::g_ops;
 
 namespace {
 

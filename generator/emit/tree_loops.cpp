@@ -13,23 +13,6 @@
 
 namespace mbgen {
 
-namespace {
-
-// the tree position of each body's link (the nearest joint coordinate above it), -1 where welded to the root
-std::vector<int> body_links(const Model& model, const CoordinateTree& tree) {
-  std::vector<int> position(tree.coordinate.size());
-  for (std::size_t i = 0; i < tree.coordinate.size(); ++i)
-    position[static_cast<std::size_t>(tree.coordinate[i])] = static_cast<int>(i);
-  std::vector<int> link(model.bodies.size(), -1);
-  for (const Joint& joint : model.joints)
-    link[static_cast<std::size_t>(joint.child)] = joint.coordinate >= 0
-                                                      ? position[static_cast<std::size_t>(joint.coordinate)]
-                                                      : link[static_cast<std::size_t>(joint.parent)];
-  return link;
-}
-
-}  // namespace
-
 long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values) {
   const auto entries = std::count_if(values.begin(), values.end(), [](const GiNaC::ex& e) { return !e.is_zero(); });
   return count_flops(program, values) + 5 * static_cast<long>(entries);
@@ -59,7 +42,7 @@ std::vector<Output> world_link_inputs(const SymModel& sm, const TreeLoopModel& t
   const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
   const WorldInertia own = body_inertia_world(sm, kin, program);
   const std::size_t n = tree.coordinate.size();
-  const std::vector<int> link = body_links(model, tree);
+  const std::vector<int> link = body_link_positions(model, tree);
   std::vector<GiNaC::ex> mass(n, 0);
   std::vector<sym::Vec3> moment(n, sym::zero3());
   std::vector<sym::Mat3> inertia(n, {sym::zero3(), sym::zero3(), sym::zero3()});
@@ -197,7 +180,7 @@ void parameter_loops(FunctionSpec& spec, const SymModel& sm, const TreeLoopModel
                      Program& program) {
   const Model& model = sm.model();
   const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kPose);
-  const std::vector<int> link = body_links(model, tm.tree);
+  const std::vector<int> link = body_link_positions(model, tm.tree);
   std::vector<int> moving_link;
   spec.extra.clear();
   for (const Output& o : links)  // the joints' axes and origins, not the model's inertias
