@@ -90,6 +90,21 @@ std::string forward_dynamics_template(const Model& model) {
                                                                          : "forward_dynamics_loop.in";
 }
 
+std::map<std::string, std::string> packed_tree_values(const CoordinateTree& tree) {
+  return {{"COORDINATES", int_list(tree.coordinate)},
+          {"ROW_STARTS", int_list(tree.row_start)},
+          {"ROWS", int_list(tree.row)},
+          {"PACKED", std::to_string(tree.row.size())}};
+}
+
+void use_loop_factorisation(FunctionSpec& fd, const CoordinateTree& tree) {
+  fd.values.clear();
+  fd.template_file = "forward_dynamics_loop.in";
+  fd.template_values = packed_tree_values(tree);
+  fd.template_inputs = {"tau"};
+  fd.template_ops = ltdl_loop_ops(tree);
+}
+
 FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program) {
   const int n = sm.dof();
   FunctionSpec fd{"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
@@ -98,13 +113,8 @@ FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Progra
   if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
     const CoordinateTree tree = coordinate_tree(sm.model());
     fd.brief += "as loops over the tree.";
+    use_loop_factorisation(fd, tree);
     fd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
-    fd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                          {"ROW_STARTS", int_list(tree.row_start)},
-                          {"ROWS", int_list(tree.row)},
-                          {"PACKED", std::to_string(tree.row.size())}};
-    fd.template_inputs = {"tau"};
-    fd.template_ops = ltdl_loop_ops(tree);
     return fd;
   }
   std::vector<GiNaC::ex> tau;
@@ -179,10 +189,7 @@ FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamic
   fdd.result_struct = "ForwardDynamicsDerivatives";
   const CoordinateTree tree = coordinate_tree(sm.model());
   if (!id || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
-    fdd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                           {"ROW_STARTS", int_list(tree.row_start)},
-                           {"ROWS", int_list(tree.row)},
-                           {"PACKED", std::to_string(tree.row.size())}};
+    fdd.template_values = packed_tree_values(tree);
     fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
     fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
     fdd.template_file = "forward_dynamics_derivatives_loop.in";

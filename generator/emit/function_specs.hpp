@@ -6,6 +6,7 @@
 #include "constraints.hpp"
 #include "dynamics_derivatives.hpp"
 #include "emit_cpp.hpp"
+#include "forward_dynamics.hpp"
 #include "kane.hpp"
 #include "kinematics.hpp"
 #include "newton_euler.hpp"
@@ -75,6 +76,13 @@ std::vector<FunctionSpec> constraint_specs(const SymConstraints& c, int n);
 /// The template of forward_dynamics for this model: forward_dynamics.in or, when
 /// forward_dynamics_form picks the loop, forward_dynamics_loop.in.
 std::string forward_dynamics_template(const Model& model);
+
+/// The tree arrays of the loop templates over M's packed rows: COORDINATES, ROW_STARTS, ROWS, PACKED.
+std::map<std::string, std::string> packed_tree_values(const CoordinateTree& tree);
+
+/// Makes forward_dynamics the loop factorisation of forward_dynamics_loop.in; its M and V + G
+/// are then the spec's `extra` (ltdl_loop_inputs, or the tree loops' inputs and fill).
+void use_loop_factorisation(FunctionSpec& fd, const CoordinateTree& tree);
 
 /// forward_dynamics of the system `sm` (its model gives the tree of the L^T D L factor);
 /// the unrolled form adds its L^T D L to `program`.

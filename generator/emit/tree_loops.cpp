@@ -292,16 +292,8 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
       if (!use_tree_loop(choice, model, program, extra_values(spec))) continue;
       if (name == "forward_dynamics" && spec.template_file != "forward_dynamics_loop.in") {
         // the unrolled factorisation becomes the loops of forward_dynamics_loop.in
-        const CoordinateTree& tree = tm.tree;
         spec.brief = spec.brief.substr(0, spec.brief.rfind("unrolled.")) + "as loops over the tree.";
-        spec.values.clear();
-        spec.template_file = "forward_dynamics_loop.in";
-        spec.template_values = {{"COORDINATES", int_list(tree.coordinate)},
-                                {"ROW_STARTS", int_list(tree.row_start)},
-                                {"ROWS", int_list(tree.row)},
-                                {"PACKED", std::to_string(tree.row.size())}};
-        spec.template_inputs = {"tau"};
-        spec.template_ops = ltdl_loop_ops(tree);
+        use_loop_factorisation(spec, tm.tree);
       }
       fill_forward_dynamics(spec, links(), tm);
       spec.template_inputs.emplace_back("qd");
