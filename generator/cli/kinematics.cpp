@@ -7,6 +7,7 @@
 #include "csv.hpp"
 #include "evaluator.hpp"
 #include "kinematics.hpp"
+#include "mimic.hpp"
 #include "model_io.hpp"
 #include "plot.hpp"
 
@@ -94,8 +95,32 @@ Motion read_motion(const fs::path& path, const Model& model) {
     if (!(m.t[i] > m.t[i - 1]))
       throw DataError(fmt::format("{}:{}: column 't': time {} does not increase (previous {})", path.string(), i + 2,
                                   m.t[i], m.t[i - 1]));
-  for (const char* level : kLevels)
-    for (const std::string& name : names) m.values.push_back(read_coordinate(table, level, name));
+  // a mimic joint follows the joint it mimics: q = a q_s + b, qd = a qd_s, qdd = a qdd_s
+  const MimicReduction r = mimic_reduction(model);
+  for (std::size_t level = 0; level < kLevels.size(); ++level)
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto source = static_cast<std::size_t>(r.independent[static_cast<std::size_t>(r.source[k])]);
+      if (source == k) {
+        m.values.push_back(read_coordinate(table, kLevels[level], names[k]));
+        continue;
+      }
+      for (const char* suffix : {"", "_deg"}) {
+        const std::string column = std::string(kLevels[level]) + "_" + names[k] + suffix;
+        if (table.has_column(column))
+          throw DataError(fmt::format("{}:1: column '{}': '{}' is a mimic joint, its motion follows '{}' ({} * q {})",
+                                      path.string(), column, names[k], names[source], r.factor[k],
+                                      plus_offset(r.offset[k])));
+      }
+      m.values.emplace_back();  // filled below, once its source is read
+    }
+  for (std::size_t level = 0; level < kLevels.size(); ++level)
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto source = static_cast<std::size_t>(r.independent[static_cast<std::size_t>(r.source[k])]);
+      if (source == k) continue;
+      const std::vector<double>& from = m.values[level * names.size() + source];
+      std::vector<double>& to = m.values[level * names.size() + k];
+      for (const double x : from) to.push_back(r.factor[k] * x + (level == 0 ? r.offset[k] : 0.0));
+    }
   return m;
 }
 
@@ -182,7 +207,8 @@ void add_kinematics_command(CLI::App& app, int& result) {
   cmd->add_option("MODEL", opts->model, "model file (.yaml, .yml or .urdf)")->required();
   cmd->add_option("--motion", opts->motion,
                   "CSV with columns t and q_<name>, qd_<name>, qdd_<name> per coordinate (rad, rad/s, rad/s^2 or m, "
-                  "m/s, m/s^2); a name ending in _deg (q_hip_deg) is in deg, deg/s, deg/s^2")
+                  "m/s, m/s^2); a name ending in _deg (q_hip_deg) is in deg, deg/s, deg/s^2; mimic joints follow "
+                  "their joints (no columns)")
       ->required();
   cmd->add_option("--out", opts->out, "output folder: kinematics.csv (per body <body>_x.._z CoM position, _wx.. angular velocity, _vx.. CoM velocity, "
                   "_alphax.. angular acceleration, _ax.. CoM acceleration; world frame) and PNGs <body>_<quantity>.png")->required();

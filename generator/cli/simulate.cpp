@@ -5,6 +5,7 @@
 
 #include "constraint_io.hpp"
 #include "csv.hpp"
+#include "mimic.hpp"
 #include "number.hpp"
 #include "model_io.hpp"
 #include "plot.hpp"
@@ -42,25 +43,52 @@ void check_finite(double v, const std::string& what, bool positive) {
     throw UsageError(fmt::format("{}: {} is not a finite{} number", what, v, positive ? " positive" : ""));
 }
 
+// a mimic joint's state follows the joint it mimics: giving it is an error
+void check_not_mimic(const Model& model, const MimicReduction& r, std::size_t k, const std::string& where) {
+  const std::vector<std::string> names = model.coordinate_names();
+  const int independent = r.independent[static_cast<std::size_t>(r.source[k])];
+  if (independent != static_cast<int>(k))
+    throw UsageError(fmt::format("{}: '{}' is a mimic joint: its state follows '{}' ({} * q {})", where, names[k],
+                                 names[static_cast<std::size_t>(independent)], r.factor[k], plus_offset(r.offset[k])));
+}
+
 // NAME=VALUE pairs onto `x`, in SI units
-void apply(const std::vector<std::string>& pairs, const char* option, const Model& model, Eigen::VectorXd& x) {
+void apply(const std::vector<std::string>& pairs, const char* option, const Model& model, const MimicReduction& r,
+           Eigen::VectorXd& x) {
   const std::vector<std::string> names = model.coordinate_names();
   for (const std::string& p : pairs) {
     const std::size_t eq = p.find('=');
     const auto it = std::find(names.begin(), names.end(), p.substr(0, eq));
     if (eq == std::string::npos || it == names.end())
       throw UsageError(fmt::format("{} '{}': expected NAME=VALUE with NAME a coordinate of {}", option, p, model.name));
+    check_not_mimic(model, r, static_cast<std::size_t>(it - names.begin()), fmt::format("{} '{}'", option, p));
     const std::optional<double> v = to_number(std::string_view(p).substr(eq + 1));
     if (!v) throw UsageError(fmt::format("{} '{}': the value is not a finite number", option, p));
     x[it - names.begin()] = *v;
   }
 }
 
-Eigen::VectorXd from_file(const std::map<std::string, double>& values, const Model& model) {
+Eigen::VectorXd from_file(const std::map<std::string, double>& values, const Model& model, const MimicReduction& r,
+                          const std::string& where) {
   const std::vector<std::string> names = model.coordinate_names();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(model.dof());
-  for (const auto& [name, v] : values) x[std::find(names.begin(), names.end(), name) - names.begin()] = v;
+  for (const auto& [name, v] : values) {
+    const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    check_not_mimic(model, r, k, where);
+    x[static_cast<Eigen::Index>(k)] = v;
+  }
   return x;
+}
+
+// the constraints file's rows and one coupling row per mimic joint (mimic.hpp)
+ConstraintSet with_mimic_rows(ConstraintSet set, const Model& model) {
+  for (ConstraintRow& row : mimic_coupling_rows(model)) {
+    if (std::any_of(set.rows.begin(), set.rows.end(), [&row](const ConstraintRow& r) { return r.label == row.label; }))
+      throw UsageError(fmt::format("{}: the row name '{}' is taken by the coupling of mimic joint '{}'", set.source_path,
+                                   row.label, row.label.substr(0, row.label.size() - 6)));
+    set.rows.push_back(std::move(row));
+  }
+  return set;
 }
 
 void write_outputs(const std::filesystem::path& dir, const Model& model, const ConstraintSet& set,
@@ -125,14 +153,18 @@ int run_simulate(const SimulateOptions& o) {
   if (o.method != "complement" && o.method != "augmented")
     throw UsageError(fmt::format("--method '{}': expected 'complement' or 'augmented'", o.method));
   const Model model = load_model(o.model);
-  if (!model.mimics.empty())  // the numeric dynamics here are the full tree's, with every joint free
-    throw ModelError(o.model, 0, "joint '" + model.joints[static_cast<std::size_t>(model.mimics[0].joint)].name + "'",
-                     "simulate does not support mimic joints yet (generate does: the reduced system)");
+  // the numeric dynamics are the full tree's: a mimic joint is a coordinate held to the
+  // joint it follows by a coupling row, its initial state set from that joint's
+  const MimicReduction reduction = mimic_reduction(model);
   ConstraintFile file;
   if (!o.constraints.empty()) file = load_constraints(o.constraints, model);
-  Eigen::VectorXd q0 = from_file(file.q0, model), qd0 = from_file(file.qd0, model);
-  apply(o.q0, "--q0", model, q0);
-  apply(o.qd0, "--qd0", model, qd0);
+  const std::string initial = fmt::format("{}: initial", o.constraints);
+  Eigen::VectorXd q0 = from_file(file.q0, model, reduction, initial + " q");
+  Eigen::VectorXd qd0 = from_file(file.qd0, model, reduction, initial + " qd");
+  apply(o.q0, "--q0", model, reduction, q0);
+  apply(o.qd0, "--qd0", model, reduction, qd0);
+  follow_mimics(reduction, q0, true);
+  follow_mimics(reduction, qd0, false);
   SimulationOptions sim;
   sim.t_end = o.t_end;
   sim.output_step = o.dt;
@@ -149,7 +181,7 @@ int run_simulate(const SimulateOptions& o) {
                                    torques->t_first(), torques->t_last(), sim.t0, sim.t_end));
     sim.torque = [torques](double t) { return torques->at(t); };
   }
-  const ConstraintSet& set = file.constraints;
+  const ConstraintSet set = with_mimic_rows(file.constraints, model);
   try {
     // a consistent, solvable initial state is part of the input
     const ConstrainedDynamics dynamics(model, set, sim);
@@ -178,8 +210,10 @@ int run_simulate(const SimulateOptions& o) {
   }
   const double e0 = run.samples.front().kinetic + run.samples.front().potential;
   const double e1 = run.samples.back().kinetic + run.samples.back().potential;
-  std::cout << fmt::format("model {}: {} coordinates, {} constraint rows, {} samples\n", model.name, model.dof(),
-                           set.size(), run.samples.size());
+  const std::string mimics =
+      model.mimics.empty() ? "" : fmt::format(" ({} of them the couplings of mimic joints)", model.mimics.size());
+  std::cout << fmt::format("model {}: {} coordinates, {} constraint rows{}, {} samples\n", model.name, model.dof(),
+                           set.size(), mimics, run.samples.size());
   std::cout << fmt::format("initial state correction {:.3e}\n", run.initial_correction);
   std::cout << fmt::format("max |Phi| {:.3e}, max |B qd + Phi_t| {:.3e}\n", phi_max, vel_max);
   std::cout << fmt::format("energy T+U: {:.10g} J -> {:.10g} J\n", e0, e1);

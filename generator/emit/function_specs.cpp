@@ -158,11 +158,12 @@ OpCount ltdl_solve_loop_ops(const CoordinateTree& tree, long columns) {
   return ops;
 }
 
-// the loops of inverse_dynamics_derivatives_loop.in, counted as they are written: per tree
-// position the motions (72 mul, 60 add; a hinge's S_v = o x e 6 and 3 more), the link's force
-// and coupling (106, 86), the subtree sums (34 adds below a parent) and the column vectors
-// (168, 132); per packed entry (an ancestor or the position itself) 12 and 10, per strict
-// ancestor 19 and 16 more
+}  // namespace
+
+// per tree position the motions (72 mul, 60 add; a hinge's S_v = o x e 6 and 3 more), the
+// link's force and coupling (106, 86), the subtree sums (34 adds below a parent) and the column
+// vectors (168, 132); per packed entry (an ancestor or the position itself) 12 and 10, per
+// strict ancestor 19 and 16 more
 OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<bool>& revolute) {
   const auto n = static_cast<long>(tree.parent.size());
   const auto packed = static_cast<long>(tree.row.size());
@@ -173,8 +174,6 @@ OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<b
   ops.adds = n * (60 + 86 + 132) + 3 * hinges + 34 * (n - roots) + 10 * packed + 16 * (packed - n);
   return ops;
 }
-
-}  // namespace
 
 FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
                                                Program& program) {

@@ -106,6 +106,10 @@ std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamic
 /// full tree's arrays would not be. n: the reduced dof.
 void use_directional_loop(FunctionSpec& idd, int n);
 
+/// The arithmetic of the loops of inverse_dynamics_derivatives_loop.in
+/// (detail::inverse_dynamics_derivatives_loops), counted as they are written.
+OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<bool>& revolute);
+
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
                                            DerivativeChoice choice = DerivativeChoice::kAuto);
 

@@ -6,6 +6,7 @@
 
 #include "dynamics_derivatives.hpp"
 #include "emit_cpp.hpp"
+#include "emit_function.hpp"
 #include "program.hpp"
 #include "sym_model.hpp"
 #include "tree_loops.hpp"
@@ -47,16 +48,6 @@ struct GenerateOptions {
 struct GeneratedFile {
   std::filesystem::path relative_path;  ///< e.g. "chinup14.hpp", "chinup14/mass_matrix.hpp"
   std::string content;
-};
-
-/// One emitted function with its documentation.
-struct EmittedFunction {
-  std::string name;
-  std::string file;  ///< per-quantity header stem
-  OpCount ops;
-  std::string code;  ///< the whole function, from the function template
-  /// its explicit instantiation for double vectors and parameters, `template R name(args);`
-  std::string instance;
 };
 
 /// The macro that makes the quantity headers of model `name` declare their functions'

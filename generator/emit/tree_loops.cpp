@@ -217,6 +217,22 @@ void parameter_loops(FunctionSpec& spec, const SymModel& sm, const TreeLoopModel
   spec.template_ops.adds += 75 * bodies;
 }
 
+// forward_dynamics_derivatives on the links: with inverse_dynamics_derivatives as loops too,
+// its partials come from their loops on the same links, not from a call that would compute
+// the links again (64 dof: the call compiled them twice, 26 s)
+void share_partials_links(FunctionSpec& spec, const std::vector<FunctionSpec>& specs, const TreeLoopModel& tm) {
+  const auto idd = std::find_if(specs.begin(), specs.end(),
+                                [](const FunctionSpec& s) { return s.name == "inverse_dynamics_derivatives"; });
+  if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in") return;
+  spec.template_values["PARTIALS"] = fmt::format(
+      "detail::inverse_dynamics_derivatives_loops<S>(\n"
+      "      links.axis, links.origin, links.moment, links.inertia, links.mass, qd.template cast<S>(), {}.qdd)",
+      spec.result);
+  spec.calls.clear();
+  spec.template_ops += world_recursion_loop_ops(tm.tree, tm.revolute);
+  spec.brief += "\n/// The partials by the loops of inverse_dynamics_derivatives on the same links.";
+}
+
 std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {
   std::vector<GiNaC::ex> v = spec.values;
   for (const Output& o : spec.extra) v.push_back(o.value);
@@ -297,6 +313,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
       }
       fill_forward_dynamics(spec, links(), tm);
       spec.template_inputs.emplace_back("qd");
+      if (name == "forward_dynamics_derivatives") share_partials_links(spec, specs, tm);
       used = true;
       continue;
     } else {

@@ -41,6 +41,29 @@ MimicReduction mimic_reduction(const Model& model) {
   return r;
 }
 
+std::vector<ConstraintRow> mimic_coupling_rows(const Model& model) {
+  std::vector<ConstraintRow> rows;
+  for (const Mimic& m : model.mimics) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(m.joint)];
+    ConstraintRow row;
+    row.label = joint.name + ".mimic";
+    row.kind = RowKind::kCoordinates;
+    row.weights = {{joint.coordinate, 1.0},
+                   {model.joints[static_cast<std::size_t>(m.mimicked)].coordinate, -m.multiplier}};
+    row.target.coefficients = {m.offset};
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void follow_mimics(const MimicReduction& r, Eigen::VectorXd& x, bool positions) {
+  const Eigen::VectorXd given = x;
+  for (std::size_t k = 0; k < r.source.size(); ++k) {
+    const double source = given[r.independent[static_cast<std::size_t>(r.source[k])]];
+    x[static_cast<Eigen::Index>(k)] = r.factor[k] * source + (positions ? r.offset[k] : 0.0);
+  }
+}
+
 std::string plus_offset(double offset) {
   return std::signbit(offset) ? fmt::format("- {}", -offset) : fmt::format("+ {}", offset);
 }

@@ -3,7 +3,10 @@
 // follows (a chain of mimics composes: multipliers multiply, offsets carry through).
 #pragma once
 
+#include <mbgen/constraint_set.hpp>
 #include <mbgen/model.hpp>
+
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -25,6 +28,16 @@ struct MimicReduction {
 /// The reduction of `model` (the identity without mimics). Expects a model whose
 /// mimics have no cycle (the loaders check that).
 MimicReduction mimic_reduction(const Model& model);
+
+/// \brief The mimic joints as constraint rows on the full coordinates, one per mimic:
+/// q_joint - multiplier q_mimicked = offset, labelled "<joint>.mimic" (what `simulate` and the
+/// numeric runtime use, which keep every joint a coordinate). Their forces lambda are the
+/// generalised forces the coupling transmits.
+std::vector<ConstraintRow> mimic_coupling_rows(const Model& model);
+
+/// \brief `x` (full coordinates) with every mimic coordinate set from the independent ones,
+/// x_k = a_k x_{independent[s_k]} (+ b_k for positions); independent entries unchanged.
+void follow_mimics(const MimicReduction& r, Eigen::VectorXd& x, bool positions);
 
 /// "+ 0.1" or "- 0.1": an offset after a term.
 std::string plus_offset(double offset);
