@@ -1,6 +1,9 @@
 # Benchmarks (never inside the tests, STYLE 16). Built only with -DMBGEN_BUILD_BENCH=ON;
 # `scripts/bench` builds, runs and writes bench/results/ and bench/RESULTS.md.
 find_package(benchmark REQUIRED)
+if(MBGEN_BENCH_SMOKE_BUILD)
+  add_compile_options(-O1)  # after the build type's -O3: the last -O wins
+endif()
 find_package(orocos_kdl REQUIRED)
 # Debian's mujocoConfig.cmake (2.2.2) lists /usr/include/libqhull_r/ as an include
 # directory, which libmujoco-dev does not install, so CMake rejects mujoco::mujoco.
@@ -49,6 +52,9 @@ endforeach()
 add_custom_target(bench_chain_headers DEPENDS ${chain_headers})
 
 string(CONCAT bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+if(MBGEN_BENCH_SMOKE_BUILD)
+  string(APPEND bench_flags " -O1")
+endif()
 # Generated code against KDL, MuJoCo (and the numeric RNEA once it exists).
 add_executable(peers_bench peers_bench.cpp kdl_peer.cpp mujoco_peer.cpp)
 add_dependencies(peers_bench bench_chain_headers)

@@ -22,7 +22,7 @@
 //   inverse_dynamics_directional: 463 add, 726 mul, 0 div, 4 trig, 0 sqrt
 //   inverse_dynamics_from_parameters: 256 add, 390 mul, 0 div, 4 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 995 add, 1600 mul, 0 div, 6 trig, 0 sqrt
-//   forward_dynamics_derivatives: 1416 add, 2221 mul, 3 div, 6 trig, 0 sqrt
+//   forward_dynamics_derivatives: 1338 add, 2072 mul, 4 div, 6 trig, 0 sqrt
 //   regressor: 408 add, 717 mul, 0 div, 4 trig, 0 sqrt
 //   inertial_parameters: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 // The one header to include: closed-form dynamics of model `arm3d`. The functions

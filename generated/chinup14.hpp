@@ -22,7 +22,7 @@
 //   inverse_dynamics_directional: 349 add, 476 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_from_parameters: 208 add, 269 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 917 add, 1240 mul, 0 div, 24 trig, 0 sqrt
-//   forward_dynamics_derivatives: 5821 add, 7421 mul, 11 div, 24 trig, 0 sqrt
+//   forward_dynamics_derivatives: 5832 add, 7049 mul, 14 div, 24 trig, 0 sqrt
 //   regressor: 445 add, 723 mul, 0 div, 24 trig, 0 sqrt
 //   inertial_parameters: 0 add, 0 mul, 0 div, 0 trig, 0 sqrt
 // The one header to include: closed-form dynamics of model `chinup14`. The functions

@@ -22,7 +22,7 @@
 //   inverse_dynamics_directional: 378 add, 525 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_from_parameters: 212 add, 275 mul, 0 div, 24 trig, 0 sqrt
 //   inverse_dynamics_derivatives: 944 add, 1204 mul, 0 div, 24 trig, 0 sqrt
-//   forward_dynamics_derivatives: 5883 add, 7259 mul, 14 div, 24 trig, 0 sqrt
+//   forward_dynamics_derivatives: 5859 add, 6983 mul, 14 div, 24 trig, 0 sqrt
 //   regressor: 449 add, 728 mul, 0 div, 24 trig, 0 sqrt
 //   inertial_parameters: 24 add, 36 mul, 0 div, 0 trig, 0 sqrt
 // The one header to include: closed-form dynamics of model `chinup14_sym`. The functions

@@ -632,7 +632,7 @@ Eigen::Matrix<detail::CommonScalar<typename DerivedQ::Scalar, P>, kDof, kInertia
   const S t280 = t224 + t248 * S(p.origin[6][2]);
   const S t281 = t38 * c5 + t39 * s5;
   const S t282 = -t37 * s5 - t83 * c5;
-  const S t283 = t37 * c5 - t83 * s5;
+  const S t283 = t37 * c5 - s5 * t83;
   const S t284 = -t38 * s5 + t39 * c5;
   const S t285 = t281 * S(p.origin[5][2]);
   const S t286 = -t39 + t282 * S(p.origin[5][2]);

@@ -208,7 +208,7 @@ Eigen::Matrix<detail::CommonScalar<typename DerivedQ::Scalar, P>, kDof, 1> inver
   const S t145 = t142 - t143 * q(4) - t70 * dq(4);
   const S t146 = t120 + t143;
   const S t147 = t121 + t144;
-  const S t148 = t145 + t144 * t0 + t71 * dq(3);
+  const S t148 = t145 + t0 * t144 + t71 * dq(3);
   const S t149 = -s2 * t147 + c2 * t146 - t74 * t73 - t75 * t72;
   const S t150 = s2 * t146 + c2 * t147 + t74 * t72 - t75 * t73;
   dtau[0] = t149;

@@ -25,7 +25,7 @@ std::vector<ex> as_ex(const std::vector<GiNaC::realsymbol>& symbols) { return {s
 InverseDynamicsPartials inverse_dynamics_partials(const SymModel& sm, const Dynamics& d, Program& program,
                                                   PartialsMethod* method) {
   InverseDynamicsPartials forward{jacobian(program, d.inverse_dynamics, as_ex(sm.q)),
-                                  jacobian(program, d.inverse_dynamics, as_ex(sm.qd))};
+                                  jacobian(program, d.inverse_dynamics, as_ex(sm.qd)), {}, {}};
   InverseDynamicsPartials world = rnea_partials_world(sm, joint_frames(sm, program), program);
   const auto flops = [&program](const InverseDynamicsPartials& p) {
     std::vector<ex> both = p.dtau_dq;
@@ -41,21 +41,33 @@ ForwardDynamicsPartials forward_dynamics_partials(const SymModel& sm, const Dyna
                                                   const InverseDynamicsPartials& partials, const std::vector<ex>& tau,
                                                   Program& program) {
   const auto n = static_cast<std::size_t>(sm.dof());
-  ForwardDynamicsPartials r{LtdlFactor(sm, d.mass_matrix, program), {}, {}, {}, {}};
-  std::vector<ex> b(n);
-  for (std::size_t k = 0; k < n; ++k) b[k] = tau[k] - d.bias[k];
-  r.qdd = r.factor.solve(b, program);
+  const auto solve = [&](const std::vector<ex>& mass_matrix, const std::vector<ex>& bias) {
+    ForwardDynamicsPartials r{LtdlFactor(sm, mass_matrix, program), {}, {}, {}, {}};
+    std::vector<ex> b(n);
+    for (std::size_t k = 0; k < n; ++k) b[k] = tau[k] - bias[k];
+    r.qdd = r.factor.solve(b, program);
 
-  // the partials of tau at qdd = FD(q, qd, tau)
-  GiNaC::exmap at_solution;
-  for (std::size_t k = 0; k < n; ++k) at_solution[sm.qdd[k]] = r.qdd[k];
-  std::vector<ex> both = partials.dtau_dq;
-  both.insert(both.end(), partials.dtau_dqd.begin(), partials.dtau_dqd.end());
-  both = substitute(program, both, at_solution);
-  r.dtau_dq.assign(both.begin(), both.begin() + static_cast<std::ptrdiff_t>(n * n));
-  r.dtau_dqd.assign(both.begin() + static_cast<std::ptrdiff_t>(n * n), both.end());
-  r.inverse = r.factor.inverse(program);
-  return r;
+    // the partials of tau at qdd = FD(q, qd, tau)
+    GiNaC::exmap at_solution;
+    for (std::size_t k = 0; k < n; ++k) at_solution[sm.qdd[k]] = r.qdd[k];
+    std::vector<ex> both = partials.dtau_dq;
+    both.insert(both.end(), partials.dtau_dqd.begin(), partials.dtau_dqd.end());
+    both = substitute(program, both, at_solution);
+    r.dtau_dq.assign(both.begin(), both.begin() + static_cast<std::ptrdiff_t>(n * n));
+    r.dtau_dqd.assign(both.begin() + static_cast<std::ptrdiff_t>(n * n), both.end());
+    r.inverse = r.factor.inverse(program);
+    return r;
+  };
+  const auto flops = [&program](const ForwardDynamicsPartials& r) {
+    std::vector<ex> all = r.qdd;
+    for (const std::vector<ex>* v : {&r.dtau_dq, &r.dtau_dqd, &r.inverse, &r.factor.pivot()})
+      all.insert(all.end(), v->begin(), v->end());
+    return count_flops(program, all);
+  };
+  ForwardDynamicsPartials own = solve(d.mass_matrix, d.bias);
+  if (partials.mass_matrix.empty()) return own;
+  ForwardDynamicsPartials shared = solve(partials.mass_matrix, partials.bias);
+  return flops(shared) < flops(own) ? shared : own;
 }
 
 std::vector<std::size_t> moving_bodies(const Model& model) {

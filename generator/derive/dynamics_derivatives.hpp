@@ -22,6 +22,11 @@ namespace mbgen {
 struct InverseDynamicsPartials {
   std::vector<GiNaC::ex> dtau_dq;
   std::vector<GiNaC::ex> dtau_dqd;
+  /// M(q) (row-major n*n) and the bias V + G = tau(q, qd, 0) from the partials' own
+  /// quantities, where the method has them for a few more operations (the world
+  /// recursion: S_j^T I^C_k S_k and the composite forces); empty otherwise
+  std::vector<GiNaC::ex> mass_matrix = {};
+  std::vector<GiNaC::ex> bias = {};
 };
 
 /// How inverse_dynamics_partials derived them.
@@ -98,6 +103,9 @@ struct ForwardDynamicsPartials {
   std::vector<GiNaC::ex> inverse;   ///< M^-1 from the factor (LtdlFactor::inverse), row-major n*n
 };
 
+/// \brief The forward dynamics' partials from one factorisation of M: of the dynamics' M and
+/// V + G, or of the partials' own (InverseDynamicsPartials::mass_matrix, bias), whichever
+/// program costs fewer operations with the partials it shares them with.
 /// \param partials: of the inverse dynamics, over the symbols model.qdd (replaced by the solve)
 /// \param tau: the joint-force symbols, n
 ForwardDynamicsPartials forward_dynamics_partials(const SymModel& model, const Dynamics& dynamics,

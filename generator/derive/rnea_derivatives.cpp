@@ -166,7 +166,8 @@ InverseDynamicsPartials rnea_partials_world(const SymModel& sm, const std::vecto
       if (b == 0) return false;
     }
   };
-  InverseDynamicsPartials r{std::vector<ex>(n * n, ex(0)), std::vector<ex>(n * n, ex(0))};
+  InverseDynamicsPartials r{std::vector<ex>(n * n, ex(0)), std::vector<ex>(n * n, ex(0)), std::vector<ex>(n * n, ex(0)),
+                            {}};
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t k = 0; k < n; ++k) {
       if (below_or_at(child[k], child[j])) {
@@ -177,6 +178,18 @@ InverseDynamicsPartials rnea_partials_world(const SymModel& sm, const std::vecto
         r.dtau_dqd[j * n + k] = program.let(ex(2) * pair(sd[k], is[j]) + sym::dot(ls[j], s[k].w));
       }
     }
+
+  // M_jk = S_j^T I^C_k S_k (j an ancestor of k or k itself) and tau_k = S_k^T F_k at qdd = 0
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < n; ++k)
+      if (below_or_at(child[k], child[j])) r.mass_matrix[j * n + k] = r.mass_matrix[k * n + j] = program.let(pair(s[j], is[k]));
+  std::vector<ex> tau(n);
+  GiNaC::exmap at_rest;
+  for (std::size_t k = 0; k < n; ++k) {
+    tau[k] = program.let(pair(s[k], force[child[k]]));
+    at_rest[sm.qdd[k]] = 0;
+  }
+  r.bias = substitute(program, tau, at_rest);
   return r;
 }
 

@@ -172,7 +172,10 @@ TYPED_TEST_P(GeneratedDerivatives, MassInverseAndAccelerations) {
     const V qdd = H::fd(s.q, s.qd, tau);
     const double eqdd = (d.qdd - qdd).cwiseAbs().maxCoeff() / (1.0 + qdd.cwiseAbs().maxCoeff());
     EXPECT_LE(ei, mbgen::tol::kMassInverse) << "dqdd_dtau M - I";
-    EXPECT_LE(eqdd, mbgen::tol::kSameForwardDynamics) << "qdd\n" << d.qdd.transpose() << "\nvs\n" << qdd.transpose();
+    // forward_dynamics_derivatives factors the derivative recursion's own M and V + G where
+    // that is cheaper (3D arms, chinup14), forward_dynamics the dynamics': two backward-stable
+    // computations (bitwise equal where both use the same)
+    EXPECT_LE(eqdd, mbgen::tol::kForwardDynamics) << "qdd\n" << d.qdd.transpose() << "\nvs\n" << qdd.transpose();
     worst_inverse = std::max(worst_inverse, ei);
     worst_qdd = std::max(worst_qdd, eqdd);
   }

@@ -16,7 +16,9 @@ inline constexpr double kSymbolicVsReference = 1e-12;
 /// runtime's (body-frame CRBA and RNEA, Eigen LLT), relative to 1 + |qdd|_inf: both
 /// are backward stable, so they differ by about eps cond(M). chinup14's cond(M) reaches
 /// 9.4e4 at random states (light hand and slider bodies), so eps cond ~ 2e-11; the
-/// largest difference seen there is 3.2e-12 (16 states), 30x below this limit.
+/// largest difference seen there is 3.2e-12 (16 states), 30x below this limit. Also the
+/// qdd of forward_dynamics_derivatives against forward_dynamics where the two factor
+/// different forms of M (seen 2.3e-11 on chinup14, 4 states).
 inline constexpr double kForwardDynamics = 1e-10;
 
 /// Closed-form balance on noise-free data: a few roundings of O(1..1000) N and N m
@@ -265,9 +267,6 @@ inline constexpr double kSymbolicVsNumericForwardDerivatives = 1e-10;
 /// 4.0e-11 on the 24-dof chain and 2.7e-11 on chinup14 (cond(M) ~ 1e5 at random states).
 inline constexpr double kMassInverse = 1e-9;
 
-/// qdd of forward_dynamics_derivatives against forward_dynamics, relative to 1 + |qdd|_inf:
-/// the same factorisation and solve (seen bitwise equal).
-inline constexpr double kSameForwardDynamics = 1e-12;
 
 /// Y pi against the emitted inverse_dynamics, and Y_b dpi_b against tau(p') - tau(p), relative
 /// to |tau|_inf: two exact expressions of tau rounded along different trees (seen at most
