@@ -307,6 +307,19 @@ def targets(out, r, variants):
             "yes" if min(p[1] for p in sy) >= 100 else "**no**"))
     comp = statistics.median(g["compile"][0]["wall_s"])
     out.append("| chinup14 header compiles <= 10 s at -O2 | %.2f s | %s |" % (comp, "yes" if comp <= 10 else "**no**"))
+    # issue 18: every function of every model measured by compile_functions.py, CPU s where recorded
+    rows = []
+    for f in sorted(x for x in os.listdir(r) if x.startswith("compile_functions_") and x.endswith(".json")):
+        rows += json.load(open(os.path.join(r, f)))["rows"]
+    if rows:
+        worst = max(rows, key=lambda x: x.get("cpu_s", x["wall_s"]))
+        rss = max(rows, key=lambda x: x["rss_mib"])
+        ok = worst.get("cpu_s", worst["wall_s"]) <= 20 and rss["rss_mib"] <= 1024
+        out.append("| [large] every function of %s compiles <= 20 s and <= 1 GB at -O2 (one per TU) | "
+                   "slowest %s %s %.1f s CPU, largest %s %s %.0f MiB | %s |" % (
+                       ", ".join(sorted(set(x["model"] for x in rows))), worst["model"], worst["function"],
+                       worst.get("cpu_s", worst["wall_s"]), rss["model"], rss["function"], rss["rss_mib"],
+                       "yes" if ok else "**no**"))
 
 
 DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"), ("chain32", "chain32 (32-dof planar)"),
