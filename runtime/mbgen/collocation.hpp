@@ -266,6 +266,16 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   opt.SetStringValue("sb", "yes");  // no banner
   opt.SetStringValue("hessian_approximation", problem.exact_hessian() ? "exact" : "limited-memory");
   opt.SetStringValue("nlp_scaling_method", "user-scaling");  // CollocationNlp::get_scaling_parameters
+  // MUMPS's workspace: 100 % above its estimate (ICNTL(14)) instead of Ipopt's 1000 %. MUMPS
+  // allocates its real array afresh in every factorisation; at 1000 % that array is 44 MB for
+  // the passive-grip chin-up at N = 50, above glibc's largest mmap threshold (32 MiB), so each
+  // factorisation mapped fresh pages and faulted them in: 23.5 ms per factorisation against
+  // 11.5 ms at 100 % (same pivots, iterations and optimum; bench/RESULTS.notes.md). At 100 % it
+  // stays below the threshold up to N = 200 at least (measured); larger problems pass it again,
+  // where glibc's MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_ in the environment help.
+  // When the estimate is short (delayed pivots), MUMPS stops with -9 and Ipopt doubles the
+  // percentage and factorises again, so a small value costs a factorisation, never the solve.
+  opt.SetIntegerValue("mumps_mem_percent", 100);
   opt.SetNumericValue("tol", options.tolerance);
   opt.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
