@@ -96,8 +96,8 @@ struct CollocationOptions {
   /// moderate for the quasi-Newton Hessian.
   double power_smoothing = 1.0;
   /// The Hessian of the Lagrangian. kAuto is kExact for adapters with inverse_dynamics_hessian:
-  /// on the chin-up's torque cost it needs 47 iterations where the quasi-Newton Hessian needs
-  /// 510 (N = 50), a seventeenth of the CPU time. On the smooth energy cost Ipopt did not
+  /// on the chin-up's torque cost it needs 50 iterations where the quasi-Newton Hessian needs
+  /// 894 (N = 50), a twentieth of the CPU time. On the smooth energy cost Ipopt did not
   /// converge with it (its curvature spikes where a power changes sign); kLimitedMemory did
   /// (bench/RESULTS.md). On the split energy cost both converge, in 37 and 38 iterations
   /// (chin-up, N = 50; bench/RESULTS.notes.md).
