@@ -270,8 +270,8 @@ CollocationResult plan_collocation(const Dynamics& dynamics, const CollocationOp
   // allocates its real array afresh in every factorisation; at 1000 % that array is 44 MB for
   // the passive-grip chin-up at N = 50, above glibc's largest mmap threshold (32 MiB), so each
   // factorisation mapped fresh pages and faulted them in: 23.5 ms per factorisation against
-  // 11.5 ms at 100 % (same pivots, iterations and optimum; bench/RESULTS.notes.md). At 100 % it
-  // stays below the threshold up to N = 200 at least (measured); larger problems pass it again,
+  // 11.7 ms at 100 % (the same factorisations, iterations and optimum; bench/RESULTS.notes.md); it
+  // stays below the threshold up to N = 200 at least (measured), larger problems pass it again,
   // where glibc's MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_ in the environment help.
   // When the estimate is short (delayed pivots), MUMPS stops with -9 and Ipopt doubles the
   // percentage and factorises again, so a small value costs a factorisation, never the solve.
