@@ -86,6 +86,10 @@ target_link_libraries(peers_bench PRIVATE mbgen::cli mbgen::generated mbgen_benc
 # general axes and offsets (random-urdf.py, command in the file) and the random 28-dof 3D
 # tree of the tests, whose inverse_dynamics_derivatives is the loop form.
 mbgen_add_model(mbgen_bench_arm7 MODEL models/arm7.urdf NAME arm7)
+# A vendor-like 7-dof arm (the KUKA LBR iiwa 14's published layout: joint axes along z, frames
+# twisted by +-pi/2 written 1.5708; made-up inertias), as given and with --snap-angles.
+mbgen_add_model(mbgen_bench_arm7_iiwa MODEL models/arm7_iiwa.urdf NAME arm7_iiwa)
+mbgen_add_model(mbgen_bench_arm7_iiwa_snap MODEL models/arm7_iiwa.urdf NAME arm7_iiwa_snap SNAP_ANGLES 1e-4)
 mbgen_add_model(mbgen_bench_tree28 MODEL ${PROJECT_SOURCE_DIR}/tests/models/random_tree28.urdf NAME tree28)
 add_executable(derivatives_bench derivatives_bench.cpp mujoco_peer.cpp)
 add_dependencies(derivatives_bench bench_chain_headers)
@@ -93,20 +97,28 @@ target_include_directories(derivatives_bench PRIVATE ${chain_gen_dir})
 target_include_directories(derivatives_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_compile_definitions(derivatives_bench PRIVATE
   MBGEN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBGEN_BENCH_CHAIN_DIR="${chain_dir}")
-target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_arm7 mbgen_bench_tree28
-  mbgen_bench_models
+target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbgen_bench_arm7 mbgen_bench_arm7_iiwa
+  mbgen_bench_arm7_iiwa_snap mbgen_bench_tree28 mbgen_bench_models
   benchmark::benchmark ${MUJOCO_LIBRARY} mbgen_warnings)
 
-# chinup14 with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated under its own name
-# (the macro changes the inline functions) and built with -mavx2 in its own file; timed as
-# "Q/chinup14/mbgen_sleef" beside the default headers when SLEEF and AVX2 are available.
+# chinup14 and the 44-dof trees with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated
+# under their own names (the macro changes the inline functions) and built with -mavx2 from
+# sleef_bench.cpp, once per model (MBGEN_BENCH_SLEEF_MODEL names it); timed as
+# "Q/<model>/mbgen_sleef" beside the default headers when SLEEF and AVX2 are available.
 if(MBGEN_SLEEF_FOUND AND MBGEN_HOST_RUNS_AVX2)
   mbgen_add_model(mbgen_bench_chinup14_sleef MODEL ${PROJECT_SOURCE_DIR}/models/chinup14.yaml
     NAME chinup14_sleef SLEEF)
-  add_library(mbgen_bench_sleef STATIC sleef_bench.cpp)
-  target_compile_options(mbgen_bench_sleef PRIVATE -mavx2)
-  target_link_libraries(mbgen_bench_sleef PRIVATE mbgen_bench_chinup14_sleef benchmark::benchmark mbgen_warnings)
-  target_link_libraries(peers_bench PRIVATE mbgen_bench_sleef)
+  mbgen_add_model(mbgen_bench_tree44_sleef MODEL models/tree44.urdf NAME tree44_sleef SLEEF)
+  mbgen_add_model(mbgen_bench_humanoid44_sleef MODEL models/humanoid44.urdf NAME humanoid44_sleef SLEEF)
+  foreach(model chinup14 tree44 humanoid44)
+    add_library(mbgen_bench_sleef_${model} STATIC sleef_bench.cpp)
+    target_compile_options(mbgen_bench_sleef_${model} PRIVATE -mavx2)
+    target_compile_definitions(mbgen_bench_sleef_${model} PRIVATE
+      MBGEN_BENCH_SLEEF_MODEL=${model} MBGEN_BENCH_SLEEF_HEADER="${model}_sleef.hpp")
+    target_link_libraries(mbgen_bench_sleef_${model} PRIVATE mbgen_bench_${model}_sleef benchmark::benchmark
+      mbgen_warnings)
+    target_link_libraries(peers_bench PRIVATE mbgen_bench_sleef_${model})
+  endforeach()
   target_compile_definitions(peers_bench PRIVATE MBGEN_BENCH_HAVE_SLEEF=1)
 else()
   target_compile_definitions(peers_bench PRIVATE MBGEN_BENCH_HAVE_SLEEF=0)

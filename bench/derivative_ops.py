@@ -5,7 +5,8 @@
                     --source SRC --work DIR --out RESULTS.json
 
 Runs `mbgen-generator generate` on chinup14, the benchmarks' 7-dof 3D arm
-(bench/models/arm7.urdf), planar chains (bench/make_chain_urdf, as the benchmarks' chain32)
+(bench/models/arm7.urdf), the vendor-like arm with the KUKA LBR iiwa 14's layout
+(bench/models/arm7_iiwa.urdf, as given and with --snap-angles 1e-4), planar chains (bench/make_chain_urdf, as the benchmarks' chain32)
 and random 3D serial chains with general axes (shared/tools/random-urdf.py --seed N --dof N,
 no prismatic or fixed joints) of N = 8, 16, 32, and records the operation counts of
 inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives,
@@ -39,10 +40,10 @@ def op_counts(header):
     return ops
 
 
-def generate(args, kind, name, model, dof):
+def generate(args, kind, name, model, dof, options=()):
     out = os.path.join(args.work, "gen")
     subprocess.run([args.generator, "generate", model, "--out", out, "--name", name, "--params", "numeric",
-                    "--templates", os.path.join(args.source, "templates")],
+                    "--templates", os.path.join(args.source, "templates")] + list(options),
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     row = {"kind": kind, "name": name, "dof": dof, "ops": op_counts(os.path.join(out, name + ".hpp"))}
     print("derivative_ops: %-10s %2d dof  %s" % (name, dof, " ".join(
@@ -63,6 +64,9 @@ def main():
     os.makedirs(os.path.join(args.work, "gen"))
     rows = [generate(args, "chinup14", "chinup14", os.path.join(args.source, "models", "chinup14.yaml"), 14),
             generate(args, "7-dof 3D arm", "arm7", os.path.join(args.source, "bench", "models", "arm7.urdf"), 7)]
+    iiwa = os.path.join(args.source, "bench", "models", "arm7_iiwa.urdf")
+    rows.append(generate(args, "vendor-like 7-dof arm", "arm7_iiwa", iiwa, 7))
+    rows.append(generate(args, "vendor-like 7-dof arm", "arm7_iiwa_snap", iiwa, 7, ["--snap-angles", "1e-4"]))
     for n in SIZES:
         urdf = os.path.join(args.work, "chain%d.urdf" % n)
         subprocess.run([args.make_chain, str(n), urdf], check=True)

@@ -4,7 +4,9 @@
 // functions, and MuJoCo 2.2.2's mjd_transitionFD (centered differences of mj_step, from
 // which d qdd / d (q, qd, tau) follow); plus one inverse_dynamics and one forward_dynamics
 // call for the ratios. Models: chinup14 (generated/), a random 7-dof 3D arm with general
-// axes and offsets (bench/models/arm7.urdf), the 32-dof planar chain and the random 28-dof 3D
+// axes and offsets (bench/models/arm7.urdf), a vendor-like 7-dof arm with the KUKA LBR iiwa 14's
+// layout (bench/models/arm7_iiwa.urdf: axes along z, +-pi/2 twists written 1.5708; as given and
+// with --snap-angles 1e-4), the 32-dof planar chain and the random 28-dof 3D
 // tree of the tests (tests/models/random_tree28.urdf: the loop form). One process, the
 // same seeded states for every method, and before any timing a cross-check that every
 // method computes the same matrices (printed; abort beyond the limits below).
@@ -20,6 +22,8 @@
 #include "model_io.hpp"
 
 #include "arm7.hpp"
+#include "arm7_iiwa.hpp"
+#include "arm7_iiwa_snap.hpp"
 #include "chain32.hpp"
 #include "chinup14.hpp"
 #include "tree28.hpp"
@@ -81,6 +85,8 @@ constexpr double kMujocoEps = 1e-6;  // mjd_transitionFD's step (MuJoCo's own de
   }
 MBGEN_BENCH_DERIVATIVE_MODEL(chinup14, true);
 MBGEN_BENCH_DERIVATIVE_MODEL(arm7, true);
+MBGEN_BENCH_DERIVATIVE_MODEL(arm7_iiwa, true);
+MBGEN_BENCH_DERIVATIVE_MODEL(arm7_iiwa_snap, true);
 MBGEN_BENCH_DERIVATIVE_MODEL(chain32, true);
 MBGEN_BENCH_DERIVATIVE_MODEL(tree28, false);
 #undef MBGEN_BENCH_DERIVATIVE_MODEL
@@ -231,11 +237,14 @@ std::vector<std::unique_ptr<Peer>>& peers() {
   return all;
 }
 
-/// Cross-checks and registers every method on model G (file `path`).
+/// Cross-checks and registers every method on model G (file `path`, loaded with
+/// LoadOptions::snap_angles = `snap_angles` as G was generated, so MuJoCo gets the same model).
 template <class G>
-void add_model(const std::string& path) {
+void add_model(const std::string& path, double snap_angles = 0.0) {
   auto peer = std::make_unique<Peer>();
-  peer->model = load_model(path);
+  LoadOptions load;
+  load.snap_angles = snap_angles;
+  peer->model = load_model(path, load);
   if (peer->model.dof() != G::kDof) {
     std::fprintf(stderr, "derivatives_bench: %s has %d dofs, header %d\n", path.c_str(), peer->model.dof(), G::kDof);
     std::exit(1);
@@ -320,6 +329,8 @@ int main(int argc, char** argv) {
     const std::string src = MBGEN_BENCH_SOURCE_DIR, chains = MBGEN_BENCH_CHAIN_DIR;
     mbgen::bench::add_model<mbgen::bench::chinup14>(src + "/models/chinup14.yaml");
     mbgen::bench::add_model<mbgen::bench::arm7>(src + "/bench/models/arm7.urdf");
+    mbgen::bench::add_model<mbgen::bench::arm7_iiwa>(src + "/bench/models/arm7_iiwa.urdf");
+    mbgen::bench::add_model<mbgen::bench::arm7_iiwa_snap>(src + "/bench/models/arm7_iiwa.urdf", 1e-4);
     mbgen::bench::add_model<mbgen::bench::chain32>(chains + "/chain32.urdf");
     mbgen::bench::add_model<mbgen::bench::tree28>(src + "/tests/models/random_tree28.urdf");
   } catch (const std::exception& e) {

@@ -1,7 +1,8 @@
 // mbgen's generated dynamics against real peers in one process: Orocos KDL
 // (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), on the shipped
 // models, planar chains, a random 3D tree of 44 dof (bench/models/tree44.urdf) and a humanoid
-// of 44 written as vendors write them (bench/models/humanoid44.urdf, also with --snap-angles), plus
+// of 44 written as vendors write them (bench/models/humanoid44.urdf, also with --snap-angles; both
+// trees and chinup14 also with SLEEF's sin/cos, sleef_bench.cpp), plus
 // mbgen's own numeric RNEA when runtime/mbgen/rnea.hpp exists. Same bodies
 // (built from the same mbgen::Model), same seeded random states, and before
 // any timing a cross-check that every implementation computes the same tau, M,
@@ -291,10 +292,14 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
 }
 
 #if MBGEN_BENCH_HAVE_SLEEF
-/// chinup14 with SLEEF's sin/cos (sleef_bench.cpp): cross-checked against the default
-/// header at every state, then registered as "Q/chinup14/mbgen_sleef".
-void add_sleef(const Peers& p) {
-  using G = Generated_chinup14;
+/// A model's SLEEF build (sleef_bench.cpp, `f`) against its default header `G`: cross-checked
+/// at every state, then registered as "Q/<model>/mbgen_sleef".
+template <class G>
+void add_sleef(const Peers& p, const sleef::Functions& f) {
+  if (f.dof != G::kDof) {
+    std::fprintf(stderr, "peers_bench: %s SLEEF build has %d dofs, header %d\n", f.id, f.dof, G::kDof);
+    std::exit(1);
+  }
   const std::size_t n = G::kDof;
   std::vector<double> q, qd, qdd, tau;
   for (std::size_t i = 0; i < kStates; ++i) {
@@ -303,18 +308,19 @@ void add_sleef(const Peers& p) {
     qdd.insert(qdd.end(), p.states.qdd[i].data(), p.states.qdd[i].data() + n);
     tau.insert(tau.end(), p.states.tau[i].data(), p.states.tau[i].data() + n);
   }
+  const std::string tag = std::string("/") + f.id + "/mbgen_sleef vs mbgen";
   for (std::size_t i = 0; i < kStates; ++i) {
-    const G::Vec qi = p.states.q[i], qdi = p.states.qd[i];
-    G::Vec id, fd;
-    G::Mat m;
-    sleef::evaluate("ID", &q[i * n], &qd[i * n], &qdd[i * n], id.data());
-    sleef::evaluate("M", &q[i * n], &qd[i * n], nullptr, m.data());
-    sleef::evaluate("FD", &q[i * n], &qd[i * n], &tau[i * n], fd.data());
-    compare("ID/chinup14/mbgen_sleef vs mbgen", id, G::inverse_dynamics(qi, qdi, p.states.qdd[i]));
-    compare("M/chinup14/mbgen_sleef vs mbgen", m, G::mass_matrix(qi));
-    compare("FD/chinup14/mbgen_sleef vs mbgen", fd, G::forward_dynamics(qi, qdi, p.states.tau[i]));
+    const typename G::Vec qi = p.states.q[i], qdi = p.states.qd[i];
+    typename G::Vec id, fd;
+    typename G::Mat m;
+    f.evaluate("ID", &q[i * n], &qd[i * n], &qdd[i * n], id.data());
+    f.evaluate("M", &q[i * n], &qd[i * n], nullptr, m.data());
+    f.evaluate("FD", &q[i * n], &qd[i * n], &tau[i * n], fd.data());
+    compare("ID" + tag, id, G::inverse_dynamics(qi, qdi, p.states.qdd[i]));
+    compare("M" + tag, m, G::mass_matrix(qi));
+    compare("FD" + tag, fd, G::forward_dynamics(qi, qdi, p.states.tau[i]));
   }
-  sleef::register_benchmarks(kStates, q.data(), qd.data(), qdd.data(), tau.data());
+  f.register_benchmarks(kStates, q.data(), qd.data(), qdd.data(), tau.data());
 }
 #endif
 
@@ -340,15 +346,21 @@ void register_all() {
   add_model<Generated_chinup14>("chinup14", "mbgen", chinup, true);
   add_model<Generated_chinup14_sym>("chinup14", "mbgen_sym", chinup, false);
 #if MBGEN_BENCH_HAVE_SLEEF
-  add_sleef(chinup);
+  add_sleef<Generated_chinup14>(chinup, sleef::chinup14());
 #endif
   add_model<Generated_chain2>("chain2", "mbgen", peers_for(chains + "/chain2.urdf"), true);
   add_model<Generated_chain4>("chain4", "mbgen", peers_for(chains + "/chain4.urdf"), true);
   add_model<Generated_chain8>("chain8", "mbgen", peers_for(chains + "/chain8.urdf"), true);
   add_model<Generated_chain16>("chain16", "mbgen", peers_for(chains + "/chain16.urdf"), true);
   add_model<Generated_chain32>("chain32", "mbgen", peers_for(chains + "/chain32.urdf"), true);
-  add_model<Generated_tree44>("tree44", "mbgen", peers_for(src + "/bench/models/tree44.urdf"), true);
-  add_model<Generated_humanoid44>("humanoid44", "mbgen", peers_for(src + "/bench/models/humanoid44.urdf"), true);
+  Peers& tree44 = peers_for(src + "/bench/models/tree44.urdf");
+  add_model<Generated_tree44>("tree44", "mbgen", tree44, true);
+  Peers& humanoid44 = peers_for(src + "/bench/models/humanoid44.urdf");
+  add_model<Generated_humanoid44>("humanoid44", "mbgen", humanoid44, true);
+#if MBGEN_BENCH_HAVE_SLEEF
+  add_sleef<Generated_tree44>(tree44, sleef::tree44());
+  add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44());
+#endif
   // the snapped model is another model (its rotations differ by up to 1e-5): cross-checked against
   // peers of the snapped model, timed against those of the file as given (the same work for them)
   add_model<Generated_humanoid44_snap>("humanoid44", "mbgen_snap", peers_for(src + "/bench/models/humanoid44.urdf", 1e-4),

@@ -268,15 +268,14 @@ def targets(out, r, variants):
         flags = open(os.path.join(r, "flags_large.txt")).read().strip()
         load = open(os.path.join(r, "load_large.txt")).read().strip().replace("\n", " -> ")
         for m in ("tree44", "humanoid44"):
-            for impl in ("mbgen", "mbgen_snap"):
+            for impl, label in (("mbgen", ""), ("mbgen_snap", " (--snap-angles)"), ("mbgen_sleef", " (MBGEN_USE_SLEEF)")):
                 for q, goal in (("ID", 10), ("M", 5), ("FD", 5)):
                     a, b = t.get("%s/%s/%s" % (q, m, impl)), t.get("%s/%s/mujoco" % (q, m))
                     if not a or not b:
                         continue
                     x = b[0] / a[0]
                     out.append("| [large] %s%s %s >= %dx MuJoCo full pipeline | %.1fx (%.2f vs %.2f us) | %s |" % (
-                        m, " (--snap-angles)" if impl == "mbgen_snap" else "", q, goal, x, a[0] / 1e3, b[0] / 1e3,
-                        "yes" if x >= goal else "**no**"))
+                        m, label, q, goal, x, a[0] / 1e3, b[0] / 1e3, "yes" if x >= goal else "**no**"))
         out.append("| [large] (the run) | %s; load %s | |" % (flags, load))
     chains = sorted((row for row in g["generate"] if row["kind"] == "planar chain"), key=lambda x: x["dof"])
     worst = max(flops(c["ops"]["inverse_dynamics"]) / c["dof"] for c in chains)
@@ -322,10 +321,17 @@ def targets(out, r, variants):
                        "yes" if ok else "**no**"))
 
 
-DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"), ("chain32", "chain32 (32-dof planar)"),
-                     ("tree28", "tree28 (28-dof 3D tree: loop form, no AutoDiff)")]
+DERIVATIVE_MODELS = [("chinup14", "chinup14 (14 dof tree)"), ("arm7", "7-dof 3D arm"),
+                     ("arm7_iiwa", "vendor-like arm7 (iiwa layout: axes along z, rpy 1.5708)"),
+                     ("arm7_iiwa_snap", "vendor-like arm7 (iiwa layout, --snap-angles 1e-4)"),
+                     ("chain32", "chain32 (32-dof planar)"), ("tree28", "tree28 (28-dof 3D tree: loop form, no AutoDiff)")]
+# how the targets name a model (arm7, the random arm the targets were first judged on, keeps its name)
+TARGET_LABELS = {"arm7_iiwa": "vendor-like arm7 (iiwa layout)",
+                 "arm7_iiwa_snap": "vendor-like arm7 (iiwa layout, --snap-angles 1e-4)"}
 # (model, quantity, limit in ns) of issue 16, on this machine at -O2
-DERIVATIVE_TARGETS = [("chinup14", "dID", 1000), ("chinup14", "dFD", 2500), ("arm7", "dID", 1000), ("arm7", "dFD", 2000)]
+DERIVATIVE_TARGETS = [("chinup14", "dID", 1000), ("chinup14", "dFD", 2500), ("arm7", "dID", 1000), ("arm7", "dFD", 2000),
+                      ("arm7_iiwa", "dID", 1000), ("arm7_iiwa", "dFD", 2000),
+                      ("arm7_iiwa_snap", "dID", 1000), ("arm7_iiwa_snap", "dFD", 2000)]
 
 
 def compile_functions(out, r):
@@ -400,7 +406,7 @@ def derivatives(out, r):
         for m, q, limit in DERIVATIVE_TARGETS:
             mine = t.get("%s/%s/emitted" % (q, m))
             if mine:
-                out.append("| %s %s <= %.1f us | %.3f us | %s |" % (m, q, limit / 1000, mine[0] / 1000,
+                out.append("| %s %s <= %.1f us | %.3f us | %s |" % (TARGET_LABELS.get(m, m), q, limit / 1000, mine[0] / 1000,
                                                                   "yes" if mine[0] <= limit else "**no**"))
         for m, _ in DERIVATIVE_MODELS:
             for q in ("dID", "dFD"):
@@ -408,10 +414,10 @@ def derivatives(out, r):
                 fd, ad = t.get("%s/%s/central_differences" % (q, m)), t.get("%s/%s/autodiff" % (q, m))
                 if mine and fd:
                     out.append("| %s %s >= 10x faster than central differences | %.1fx | %s |" % (
-                        m, q, fd[0] / mine[0], "yes" if fd[0] >= 10 * mine[0] else "**no**"))
+                        TARGET_LABELS.get(m, m), q, fd[0] / mine[0], "yes" if fd[0] >= 10 * mine[0] else "**no**"))
                 if mine and ad:
                     out.append("| %s %s >= 5x faster than AutoDiff | %.1fx | %s |" % (
-                        m, q, ad[0] / mine[0], "yes" if ad[0] >= 5 * mine[0] else "**no**"))
+                        TARGET_LABELS.get(m, m), q, ad[0] / mine[0], "yes" if ad[0] >= 5 * mine[0] else "**no**"))
     path = os.path.join(r, "derivative_ops.json")
     if not os.path.exists(path):
         return

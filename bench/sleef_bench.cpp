@@ -1,7 +1,9 @@
-// Compiled with -mavx2 and MBGEN_USE_SLEEF (bench/CMakeLists.txt).
+// Compiled with -mavx2 and MBGEN_USE_SLEEF once per model (bench/CMakeLists.txt):
+// MBGEN_BENCH_SLEEF_MODEL is the model (chinup14, tree44, humanoid44), MBGEN_BENCH_SLEEF_HEADER
+// its header generated with SLEEF ("<model>_sleef.hpp", namespace mbgen::models::<model>_sleef).
 #include "sleef_bench.hpp"
 
-#include "chinup14_sleef.hpp"
+#include MBGEN_BENCH_SLEEF_HEADER
 
 #include <benchmark/benchmark.h>
 
@@ -9,17 +11,24 @@
 
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
 #if !defined(__AVX2__) || !defined(MBGEN_USE_SLEEF)
 #error "sleef_bench.cpp must be built with -mavx2 and MBGEN_USE_SLEEF"
 #endif
 
+#define MBGEN_BENCH_PASTE(a, b) a##b
+#define MBGEN_BENCH_SLEEF_NAMESPACE(m) MBGEN_BENCH_PASTE(m, _sleef)
+#define MBGEN_BENCH_QUOTE(m) #m
+#define MBGEN_BENCH_STRING(m) MBGEN_BENCH_QUOTE(m)
+
 namespace mbgen::bench::sleef {
 namespace {
 
-namespace gen = mbgen::models::chinup14_sleef;
-static_assert(gen::kDof == kDof);
+namespace gen = mbgen::models::MBGEN_BENCH_SLEEF_NAMESPACE(MBGEN_BENCH_SLEEF_MODEL);
+constexpr const char* kId = MBGEN_BENCH_STRING(MBGEN_BENCH_SLEEF_MODEL);
+constexpr int kDof = gen::kDof;
 using Vec = Eigen::Matrix<double, kDof, 1>;
 using Mat = Eigen::Matrix<double, kDof, kDof>;
 
@@ -30,8 +39,9 @@ struct States {
 };
 
 template <class Fn>
-void add(const char* name, std::shared_ptr<const States> s, Fn fn) {
-  benchmark::RegisterBenchmark(name, [s, fn](benchmark::State& st) {
+void add(const std::string& quantity, std::shared_ptr<const States> s, Fn fn) {
+  const std::string name = quantity + "/" + kId + "/mbgen_sleef";
+  benchmark::RegisterBenchmark(name.c_str(), [s, fn](benchmark::State& st) {
     std::size_t i = 0;
     for (auto _ : st) {
       benchmark::DoNotOptimize(fn(*s, i));
@@ -39,8 +49,6 @@ void add(const char* name, std::shared_ptr<const States> s, Fn fn) {
     }
   });
 }
-
-}  // namespace
 
 void evaluate(const char* quantity, const double* q, const double* qd, const double* x, double* out) {
   if (std::strcmp(quantity, "ID") == 0) Eigen::Map<Vec>{out} = gen::inverse_dynamics(in(q), in(qd), in(x));
@@ -57,11 +65,13 @@ void register_benchmarks(std::size_t states, const double* q, const double* qd, 
     s->qdd.push_back(in(qdd + i * kDof));
     s->tau.push_back(in(tau + i * kDof));
   }
-  add("ID/chinup14/mbgen_sleef", s,
-      [](const States& x, std::size_t i) { return gen::inverse_dynamics(x.q[i], x.qd[i], x.qdd[i]); });
-  add("M/chinup14/mbgen_sleef", s, [](const States& x, std::size_t i) { return gen::mass_matrix(x.q[i]); });
-  add("FD/chinup14/mbgen_sleef", s,
-      [](const States& x, std::size_t i) { return gen::forward_dynamics(x.q[i], x.qd[i], x.tau[i]); });
+  add("ID", s, [](const States& x, std::size_t i) { return gen::inverse_dynamics(x.q[i], x.qd[i], x.qdd[i]); });
+  add("M", s, [](const States& x, std::size_t i) { return gen::mass_matrix(x.q[i]); });
+  add("FD", s, [](const States& x, std::size_t i) { return gen::forward_dynamics(x.q[i], x.qd[i], x.tau[i]); });
 }
+
+}  // namespace
+
+Functions MBGEN_BENCH_SLEEF_MODEL() { return {kId, kDof, evaluate, register_benchmarks}; }
 
 }  // namespace mbgen::bench::sleef
