@@ -2,7 +2,8 @@
 // (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), on the shipped
 // models, planar chains, a random 3D tree of 44 dof (bench/models/tree44.urdf) and a humanoid
 // of 44 written as vendors write them (bench/models/humanoid44.urdf, also with --snap-angles; both
-// trees and chinup14 also with SLEEF's sin/cos, sleef_bench.cpp), plus
+// trees and chinup14 also with SLEEF's sin/cos, and the trees without it but with -mavx2 as
+// the control, sleef_bench.cpp), plus
 // mbgen's own numeric RNEA when runtime/mbgen/rnea.hpp exists. Same bodies
 // (built from the same mbgen::Model), same seeded random states, and before
 // any timing a cross-check that every implementation computes the same tau, M,
@@ -292,12 +293,12 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
 }
 
 #if MBGEN_BENCH_HAVE_SLEEF
-/// A model's SLEEF build (sleef_bench.cpp, `f`) against its default header `G`: cross-checked
-/// at every state, then registered as "Q/<model>/mbgen_sleef".
+/// A model's -mavx2 build (sleef_bench.cpp, `f`: with SLEEF or without) against its default
+/// header `G`: cross-checked at every state, then registered as "Q/<model>/<variant>".
 template <class G>
 void add_sleef(const Peers& p, const sleef::Functions& f) {
   if (f.dof != G::kDof) {
-    std::fprintf(stderr, "peers_bench: %s SLEEF build has %d dofs, header %d\n", f.id, f.dof, G::kDof);
+    std::fprintf(stderr, "peers_bench: %s %s has %d dofs, header %d\n", f.id, f.variant, f.dof, G::kDof);
     std::exit(1);
   }
   const std::size_t n = G::kDof;
@@ -308,7 +309,7 @@ void add_sleef(const Peers& p, const sleef::Functions& f) {
     qdd.insert(qdd.end(), p.states.qdd[i].data(), p.states.qdd[i].data() + n);
     tau.insert(tau.end(), p.states.tau[i].data(), p.states.tau[i].data() + n);
   }
-  const std::string tag = std::string("/") + f.id + "/mbgen_sleef vs mbgen";
+  const std::string tag = std::string("/") + f.id + "/" + f.variant + " vs mbgen";
   for (std::size_t i = 0; i < kStates; ++i) {
     const typename G::Vec qi = p.states.q[i], qdi = p.states.qd[i];
     typename G::Vec id, fd;
@@ -346,7 +347,7 @@ void register_all() {
   add_model<Generated_chinup14>("chinup14", "mbgen", chinup, true);
   add_model<Generated_chinup14_sym>("chinup14", "mbgen_sym", chinup, false);
 #if MBGEN_BENCH_HAVE_SLEEF
-  add_sleef<Generated_chinup14>(chinup, sleef::chinup14());
+  add_sleef<Generated_chinup14>(chinup, sleef::chinup14_sleef());
 #endif
   add_model<Generated_chain2>("chain2", "mbgen", peers_for(chains + "/chain2.urdf"), true);
   add_model<Generated_chain4>("chain4", "mbgen", peers_for(chains + "/chain4.urdf"), true);
@@ -358,8 +359,10 @@ void register_all() {
   Peers& humanoid44 = peers_for(src + "/bench/models/humanoid44.urdf");
   add_model<Generated_humanoid44>("humanoid44", "mbgen", humanoid44, true);
 #if MBGEN_BENCH_HAVE_SLEEF
-  add_sleef<Generated_tree44>(tree44, sleef::tree44());
-  add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44());
+  add_sleef<Generated_tree44>(tree44, sleef::tree44_sleef());
+  add_sleef<Generated_tree44>(tree44, sleef::tree44_avx2());
+  add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44_sleef());
+  add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44_avx2());
 #endif
   // the snapped model is another model (its rotations differ by up to 1e-5): cross-checked against
   // peers of the snapped model, timed against those of the file as given (the same work for them)

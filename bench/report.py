@@ -74,6 +74,7 @@ def ratio_tables(out, times, variant):
         head = "| model | mbgen ns (cv) | " + " | ".join("%s ns (cv) | ratio / speed-up" % p[1] for p in peers) + " |"
         for m in MODELS:
             for impl, label in (("mbgen", ""), ("mbgen_sym", " (params symbolic)"), ("mbgen_sleef", " (SLEEF sin/cos)"),
+                                ("mbgen_avx2", " (-mavx2, std::sin/cos: SLEEF's control)"),
                                 ("mbgen_snap", " (--snap-angles 1e-4)")):
                 mine = times.get("%s/%s/%s" % (q, m, impl))
                 if not mine:
@@ -268,7 +269,8 @@ def targets(out, r, variants):
         flags = open(os.path.join(r, "flags_large.txt")).read().strip()
         load = open(os.path.join(r, "load_large.txt")).read().strip().replace("\n", " -> ")
         for m in ("tree44", "humanoid44"):
-            for impl, label in (("mbgen", ""), ("mbgen_snap", " (--snap-angles)"), ("mbgen_sleef", " (MBGEN_USE_SLEEF)")):
+            for impl, label in (("mbgen", ""), ("mbgen_snap", " (--snap-angles)"), ("mbgen_sleef", " (MBGEN_USE_SLEEF, -mavx2)"),
+                                ("mbgen_avx2", " (-mavx2 without SLEEF: control)")):
                 for q, goal in (("ID", 10), ("M", 5), ("FD", 5)):
                     a, b = t.get("%s/%s/%s" % (q, m, impl)), t.get("%s/%s/mujoco" % (q, m))
                     if not a or not b:

@@ -1,6 +1,7 @@
-// Compiled with -mavx2 and MBGEN_USE_SLEEF once per model (bench/CMakeLists.txt):
-// MBGEN_BENCH_SLEEF_MODEL is the model (chinup14, tree44, humanoid44), MBGEN_BENCH_SLEEF_HEADER
-// its header generated with SLEEF ("<model>_sleef.hpp", namespace mbgen::models::<model>_sleef).
+// Compiled with -mavx2 once per generated header (bench/CMakeLists.txt): MBGEN_BENCH_SLEEF_MODEL
+// is the model (chinup14, tree44, humanoid44), MBGEN_BENCH_SLEEF_ID the name it was generated
+// under (<model>_sleef with MBGEN_USE_SLEEF, <model>_avx2 without: namespace
+// mbgen::models::<id>, and the function sleef::<id>() below), MBGEN_BENCH_SLEEF_HEADER "<id>.hpp".
 #include "sleef_bench.hpp"
 
 #include MBGEN_BENCH_SLEEF_HEADER
@@ -14,20 +15,23 @@
 #include <string>
 #include <vector>
 
-#if !defined(__AVX2__) || !defined(MBGEN_USE_SLEEF)
-#error "sleef_bench.cpp must be built with -mavx2 and MBGEN_USE_SLEEF"
+#if !defined(__AVX2__)
+#error "sleef_bench.cpp must be built with -mavx2"
 #endif
 
-#define MBGEN_BENCH_PASTE(a, b) a##b
-#define MBGEN_BENCH_SLEEF_NAMESPACE(m) MBGEN_BENCH_PASTE(m, _sleef)
 #define MBGEN_BENCH_QUOTE(m) #m
 #define MBGEN_BENCH_STRING(m) MBGEN_BENCH_QUOTE(m)
 
 namespace mbgen::bench::sleef {
 namespace {
 
-namespace gen = mbgen::models::MBGEN_BENCH_SLEEF_NAMESPACE(MBGEN_BENCH_SLEEF_MODEL);
+namespace gen = mbgen::models::MBGEN_BENCH_SLEEF_ID;
 constexpr const char* kId = MBGEN_BENCH_STRING(MBGEN_BENCH_SLEEF_MODEL);
+#if defined(MBGEN_USE_SLEEF)
+constexpr const char* kVariant = "mbgen_sleef";
+#else
+constexpr const char* kVariant = "mbgen_avx2";
+#endif
 constexpr int kDof = gen::kDof;
 using Vec = Eigen::Matrix<double, kDof, 1>;
 using Mat = Eigen::Matrix<double, kDof, kDof>;
@@ -40,7 +44,7 @@ struct States {
 
 template <class Fn>
 void add(const std::string& quantity, std::shared_ptr<const States> s, Fn fn) {
-  const std::string name = quantity + "/" + kId + "/mbgen_sleef";
+  const std::string name = quantity + "/" + kId + "/" + kVariant;
   benchmark::RegisterBenchmark(name.c_str(), [s, fn](benchmark::State& st) {
     std::size_t i = 0;
     for (auto _ : st) {
@@ -72,6 +76,6 @@ void register_benchmarks(std::size_t states, const double* q, const double* qd, 
 
 }  // namespace
 
-Functions MBGEN_BENCH_SLEEF_MODEL() { return {kId, kDof, evaluate, register_benchmarks}; }
+Functions MBGEN_BENCH_SLEEF_ID() { return {kId, kVariant, kDof, evaluate, register_benchmarks}; }
 
 }  // namespace mbgen::bench::sleef
