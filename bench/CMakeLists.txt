@@ -104,24 +104,28 @@ target_link_libraries(derivatives_bench PRIVATE mbgen::cli mbgen::generated mbge
 # chinup14 and the 44-dof trees with SLEEF's vectorised sin/cos (MBGEN_USE_SLEEF), generated
 # under their own names (the macro changes the inline functions) and built with -mavx2 from
 # sleef_bench.cpp, once per header; timed as "Q/<model>/mbgen_sleef" beside the default headers
-# when SLEEF and AVX2 are available. The trees also without SLEEF, under their own names
-# (<model>_avx2: the default functions compiled with other flags must not share their symbols)
-# and with -mavx2, as "Q/<model>/mbgen_avx2": what the flag alone does to the rest of the code.
+# when SLEEF and AVX2 are available. The trees also without SLEEF, under their own names (the
+# default functions compiled with other flags must not share their symbols), from the same file:
+# with -mavx2 as "Q/<model>/mbgen_avx2" and with the default flags as "Q/<model>/mbgen_tu" (a
+# small translation unit of its own), the controls for what -mavx2 and the unit do to the rest.
 if(MBGEN_SLEEF_FOUND AND MBGEN_HOST_RUNS_AVX2)
   mbgen_add_model(mbgen_bench_chinup14_sleef MODEL ${PROJECT_SOURCE_DIR}/models/chinup14.yaml
     NAME chinup14_sleef SLEEF)
   foreach(model tree44 humanoid44)
     mbgen_add_model(mbgen_bench_${model}_sleef MODEL models/${model}.urdf NAME ${model}_sleef SLEEF)
     mbgen_add_model(mbgen_bench_${model}_avx2 MODEL models/${model}.urdf NAME ${model}_avx2)
+    mbgen_add_model(mbgen_bench_${model}_tu MODEL models/${model}.urdf NAME ${model}_tu)
   endforeach()
   foreach(model chinup14 tree44 humanoid44)
-    foreach(variant sleef avx2)
+    foreach(variant sleef avx2 tu)
       if(NOT TARGET mbgen_bench_${model}_${variant})
         continue()
       endif()
       set(id ${model}_${variant})
       add_library(mbgen_bench_run_${id} STATIC sleef_bench.cpp)
-      target_compile_options(mbgen_bench_run_${id} PRIVATE -mavx2)
+      if(NOT variant STREQUAL "tu")
+        target_compile_options(mbgen_bench_run_${id} PRIVATE -mavx2)
+      endif()
       target_compile_definitions(mbgen_bench_run_${id} PRIVATE
         MBGEN_BENCH_SLEEF_MODEL=${model} MBGEN_BENCH_SLEEF_ID=${id} MBGEN_BENCH_SLEEF_HEADER="${id}.hpp")
       target_link_libraries(mbgen_bench_run_${id} PRIVATE mbgen_bench_${id} benchmark::benchmark mbgen_warnings)

@@ -2,8 +2,8 @@
 // (recursive Newton-Euler, ChainDynParam) and MuJoCo (mj_inverse, CRB), on the shipped
 // models, planar chains, a random 3D tree of 44 dof (bench/models/tree44.urdf) and a humanoid
 // of 44 written as vendors write them (bench/models/humanoid44.urdf, also with --snap-angles; both
-// trees and chinup14 also with SLEEF's sin/cos, and the trees without it but with -mavx2 as
-// the control, sleef_bench.cpp), plus
+// trees and chinup14 also with SLEEF's sin/cos, and the trees without it, with -mavx2 and
+// without, in translation units of their own as the controls, sleef_bench.cpp), plus
 // mbgen's own numeric RNEA when runtime/mbgen/rnea.hpp exists. Same bodies
 // (built from the same mbgen::Model), same seeded random states, and before
 // any timing a cross-check that every implementation computes the same tau, M,
@@ -293,7 +293,7 @@ void add_model(const std::string& id, const std::string& variant, Peers& p, bool
 }
 
 #if MBGEN_BENCH_HAVE_SLEEF
-/// A model's -mavx2 build (sleef_bench.cpp, `f`: with SLEEF or without) against its default
+/// A model's build in sleef_bench.cpp (`f`: SLEEF, -mavx2 alone or neither) against its default
 /// header `G`: cross-checked at every state, then registered as "Q/<model>/<variant>".
 template <class G>
 void add_sleef(const Peers& p, const sleef::Functions& f) {
@@ -361,8 +361,10 @@ void register_all() {
 #if MBGEN_BENCH_HAVE_SLEEF
   add_sleef<Generated_tree44>(tree44, sleef::tree44_sleef());
   add_sleef<Generated_tree44>(tree44, sleef::tree44_avx2());
+  add_sleef<Generated_tree44>(tree44, sleef::tree44_tu());
   add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44_sleef());
   add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44_avx2());
+  add_sleef<Generated_humanoid44>(humanoid44, sleef::humanoid44_tu());
 #endif
   // the snapped model is another model (its rotations differ by up to 1e-5): cross-checked against
   // peers of the snapped model, timed against those of the file as given (the same work for them)

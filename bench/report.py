@@ -75,6 +75,7 @@ def ratio_tables(out, times, variant):
         for m in MODELS:
             for impl, label in (("mbgen", ""), ("mbgen_sym", " (params symbolic)"), ("mbgen_sleef", " (SLEEF sin/cos)"),
                                 ("mbgen_avx2", " (-mavx2, std::sin/cos: SLEEF's control)"),
+                                ("mbgen_tu", " (own translation unit, default flags: control)"),
                                 ("mbgen_snap", " (--snap-angles 1e-4)")):
                 mine = times.get("%s/%s/%s" % (q, m, impl))
                 if not mine:
@@ -270,7 +271,8 @@ def targets(out, r, variants):
         load = open(os.path.join(r, "load_large.txt")).read().strip().replace("\n", " -> ")
         for m in ("tree44", "humanoid44"):
             for impl, label in (("mbgen", ""), ("mbgen_snap", " (--snap-angles)"), ("mbgen_sleef", " (MBGEN_USE_SLEEF, -mavx2)"),
-                                ("mbgen_avx2", " (-mavx2 without SLEEF: control)")):
+                                ("mbgen_avx2", " (-mavx2 without SLEEF: control)"),
+                                ("mbgen_tu", " (own translation unit, default flags: control)")):
                 for q, goal in (("ID", 10), ("M", 5), ("FD", 5)):
                     a, b = t.get("%s/%s/%s" % (q, m, impl)), t.get("%s/%s/mujoco" % (q, m))
                     if not a or not b:

@@ -1,7 +1,8 @@
-// Compiled with -mavx2 once per generated header (bench/CMakeLists.txt): MBGEN_BENCH_SLEEF_MODEL
-// is the model (chinup14, tree44, humanoid44), MBGEN_BENCH_SLEEF_ID the name it was generated
-// under (<model>_sleef with MBGEN_USE_SLEEF, <model>_avx2 without: namespace
-// mbgen::models::<id>, and the function sleef::<id>() below), MBGEN_BENCH_SLEEF_HEADER "<id>.hpp".
+// Compiled once per generated header (bench/CMakeLists.txt): MBGEN_BENCH_SLEEF_MODEL is the model
+// (chinup14, tree44, humanoid44), MBGEN_BENCH_SLEEF_ID the name it was generated under
+// (namespace mbgen::models::<id>, and the function sleef::<id>() below), MBGEN_BENCH_SLEEF_HEADER
+// "<id>.hpp": <model>_sleef with MBGEN_USE_SLEEF and -mavx2, <model>_avx2 with -mavx2 alone,
+// <model>_tu with neither (the default code, only in a translation unit of its own).
 #include "sleef_bench.hpp"
 
 #include MBGEN_BENCH_SLEEF_HEADER
@@ -15,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#if !defined(__AVX2__)
-#error "sleef_bench.cpp must be built with -mavx2"
+#if defined(MBGEN_USE_SLEEF) && !defined(__AVX2__)
+#error "sleef_bench.cpp needs -mavx2 with MBGEN_USE_SLEEF (without it the macro changes nothing)"
 #endif
 
 #define MBGEN_BENCH_QUOTE(m) #m
@@ -29,8 +30,10 @@ namespace gen = mbgen::models::MBGEN_BENCH_SLEEF_ID;
 constexpr const char* kId = MBGEN_BENCH_STRING(MBGEN_BENCH_SLEEF_MODEL);
 #if defined(MBGEN_USE_SLEEF)
 constexpr const char* kVariant = "mbgen_sleef";
-#else
+#elif defined(__AVX2__)
 constexpr const char* kVariant = "mbgen_avx2";
+#else
+constexpr const char* kVariant = "mbgen_tu";
 #endif
 constexpr int kDof = gen::kDof;
 using Vec = Eigen::Matrix<double, kDof, 1>;

@@ -1,7 +1,8 @@
 // chinup14, tree44 and humanoid44 generated with MBGEN_USE_SLEEF (SLEEF's vectorised sin/cos)
-// and compiled with -mavx2 from sleef_bench.cpp, once per model; and, as the control that
-// separates SLEEF's sin/cos from what -mavx2 does to the rest of the code, tree44 and humanoid44
-// generated without it under their own names and compiled from the same file with -mavx2.
+// and compiled with -mavx2 from sleef_bench.cpp, once per model; and, as the controls that
+// separate SLEEF's sin/cos from what -mavx2 and a small translation unit do to the rest of the
+// code, tree44 and humanoid44 generated without it under their own names and compiled from the
+// same file with -mavx2 and with the default flags.
 // Plain arrays at this boundary: with AVX, Eigen's fixed-size types are aligned differently,
 // so no Eigen object crosses it.
 #pragma once
@@ -10,10 +11,10 @@
 
 namespace mbgen::bench::sleef {
 
-/// One model's -mavx2 build.
+/// One model's build in sleef_bench.cpp.
 struct Functions {
   const char* id;       ///< the model as in "ID/<id>/<variant>"
-  const char* variant;  ///< "mbgen_sleef" (MBGEN_USE_SLEEF) or "mbgen_avx2" (std::sin, std::cos)
+  const char* variant;  ///< "mbgen_sleef" (MBGEN_USE_SLEEF), "mbgen_avx2" (-mavx2 alone), "mbgen_tu" (neither)
   int dof;
   /// "ID", "M" (column-major) or "FD" at one state: ID(q, qd, x = qdd), M(q), FD(q, qd, x = tau).
   void (*evaluate)(const char* quantity, const double* q, const double* qd, const double* x, double* out);
@@ -28,5 +29,7 @@ Functions tree44_sleef();
 Functions humanoid44_sleef();
 Functions tree44_avx2();
 Functions humanoid44_avx2();
+Functions tree44_tu();
+Functions humanoid44_tu();
 
 }  // namespace mbgen::bench::sleef
