@@ -358,7 +358,7 @@ void register_all() {
   add_model<Generated_tree44>("tree44", "mbgen", tree44, true);
   Peers& humanoid44 = peers_for(src + "/bench/models/humanoid44.urdf");
   add_model<Generated_humanoid44>("humanoid44", "mbgen", humanoid44, true);
-#if MBGEN_BENCH_HAVE_SLEEF
+#if MBGEN_BENCH_HAVE_SLEEF && MBGEN_BENCH_LARGE_VARIANTS
   add_sleef<Generated_tree44>(tree44, sleef::tree44_sleef());
   add_sleef<Generated_tree44>(tree44, sleef::tree44_avx2());
   add_sleef<Generated_tree44>(tree44, sleef::tree44_tu());
