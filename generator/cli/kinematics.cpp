@@ -99,7 +99,7 @@ Motion read_motion(const fs::path& path, const Model& model) {
   const MimicReduction r = mimic_reduction(model);
   for (std::size_t level = 0; level < kLevels.size(); ++level)
     for (std::size_t k = 0; k < names.size(); ++k) {
-      const auto source = static_cast<std::size_t>(r.independent[static_cast<std::size_t>(r.source[k])]);
+      const std::size_t source = r.followed(k);
       if (source == k) {
         m.values.push_back(read_coordinate(table, kLevels[level], names[k]));
         continue;
@@ -115,7 +115,7 @@ Motion read_motion(const fs::path& path, const Model& model) {
     }
   for (std::size_t level = 0; level < kLevels.size(); ++level)
     for (std::size_t k = 0; k < names.size(); ++k) {
-      const auto source = static_cast<std::size_t>(r.independent[static_cast<std::size_t>(r.source[k])]);
+      const std::size_t source = r.followed(k);
       if (source == k) continue;
       const std::vector<double>& from = m.values[level * names.size() + source];
       std::vector<double>& to = m.values[level * names.size() + k];

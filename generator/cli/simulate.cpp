@@ -46,10 +46,9 @@ void check_finite(double v, const std::string& what, bool positive) {
 // a mimic joint's state follows the joint it mimics: giving it is an error
 void check_not_mimic(const Model& model, const MimicReduction& r, std::size_t k, const std::string& where) {
   const std::vector<std::string> names = model.coordinate_names();
-  const int independent = r.independent[static_cast<std::size_t>(r.source[k])];
-  if (independent != static_cast<int>(k))
+  if (r.followed(k) != k)
     throw UsageError(fmt::format("{}: '{}' is a mimic joint: its state follows '{}' ({} * q {})", where, names[k],
-                                 names[static_cast<std::size_t>(independent)], r.factor[k], plus_offset(r.offset[k])));
+                                 names[r.followed(k)], r.factor[k], plus_offset(r.offset[k])));
 }
 
 // NAME=VALUE pairs onto `x`, in SI units

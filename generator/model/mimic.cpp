@@ -59,7 +59,7 @@ std::vector<ConstraintRow> mimic_coupling_rows(const Model& model) {
 void follow_mimics(const MimicReduction& r, Eigen::VectorXd& x, bool positions) {
   const Eigen::VectorXd given = x;
   for (std::size_t k = 0; k < r.source.size(); ++k) {
-    const double source = given[r.independent[static_cast<std::size_t>(r.source[k])]];
+    const double source = given[static_cast<Eigen::Index>(r.followed(k))];
     x[static_cast<Eigen::Index>(k)] = r.factor[k] * source + (positions ? r.offset[k] : 0.0);
   }
 }

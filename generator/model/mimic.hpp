@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct MimicReduction {
   std::vector<double> offset;    ///< b_k (0 for an independent coordinate)
 
   int full_dof() const { return static_cast<int>(source.size()); }
+  /// The full coordinate that full coordinate k follows (k itself when it is independent).
+  std::size_t followed(std::size_t k) const {
+    return static_cast<std::size_t>(independent[static_cast<std::size_t>(source[k])]);
+  }
   int dof() const { return static_cast<int>(independent.size()); }
 };
 
