@@ -5,6 +5,7 @@
 
 #include "chinup_collocation.hpp"
 
+#include "chinup_files.hpp"
 #include "chinup_report.hpp"
 #include "chinup_study.hpp"
 #include "model_io.hpp"
