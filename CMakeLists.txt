@@ -11,8 +11,11 @@ endif()
 option(MBGEN_BUILD_TESTS "Build the GoogleTest suite" ${MBGEN_MASTER_PROJECT})
 option(MBGEN_BUILD_BENCH "Build the benchmarks under bench/" OFF)
 # the test build only runs the benchmarks' cross-checks and smoke runs, which measure nothing:
-# -O1 there compiles them in a third of the time (scripts/bench builds them as measured)
-option(MBGEN_BENCH_SMOKE_BUILD "Compile the benchmarks at -O1 (for their cross-checks only)" OFF)
+# -O0 there compiles them in a quarter of the time (scripts/bench builds them as measured)
+option(MBGEN_BENCH_SMOKE_BUILD "Compile the benchmarks at -O0 (for their cross-checks only)" OFF)
+# The tests check numbers, not speed: a build that only runs them (scripts/run-tests) compiles
+# their own sources at a lower level, after the build type's flags (the last -O wins)
+set(MBGEN_TEST_OPT "" CACHE STRING "Optimisation flag for the test suite's sources, e.g. -O1 (empty: the build type's)")
 option(MBGEN_WERROR "Treat compiler warnings as errors" OFF)
 option(MBGEN_BUILD_FUZZERS "Build the libFuzzer harnesses under tests/fuzz/ (clang; see scripts/fuzz)" OFF)
 

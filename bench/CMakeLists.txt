@@ -2,7 +2,7 @@
 # `scripts/bench` builds, runs and writes bench/results/ and bench/RESULTS.md.
 find_package(benchmark REQUIRED)
 if(MBGEN_BENCH_SMOKE_BUILD)
-  add_compile_options(-O1)  # after the build type's -O3: the last -O wins
+  add_compile_options(-O0)  # after the build type's -O3: the last -O wins
 endif()
 find_package(orocos_kdl REQUIRED)
 # Debian's mujocoConfig.cmake (2.2.2) lists /usr/include/libqhull_r/ as an include
@@ -53,7 +53,7 @@ add_custom_target(bench_chain_headers DEPENDS ${chain_headers})
 
 string(CONCAT bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 if(MBGEN_BENCH_SMOKE_BUILD)
-  string(APPEND bench_flags " -O1")
+  string(APPEND bench_flags " -O0")
 endif()
 # Generated code against KDL, MuJoCo (and the numeric RNEA once it exists).
 add_executable(peers_bench peers_bench.cpp kdl_peer.cpp mujoco_peer.cpp)

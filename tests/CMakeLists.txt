@@ -7,6 +7,9 @@ add_executable(mbgen_tests ${MBGEN_TEST_SOURCES})
 target_link_libraries(mbgen_tests PRIVATE mbgen::cli mbgen::reference mbgen::studies mbgen::generated
   mbgen::collocation GTest::gtest_main mbgen_warnings)
 target_include_directories(mbgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+if(MBGEN_TEST_OPT)
+  target_compile_options(mbgen_tests PRIVATE ${MBGEN_TEST_OPT})
+endif()
 target_compile_definitions(mbgen_tests PRIVATE
   MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MBGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -117,6 +120,12 @@ endforeach()
 set_source_files_properties(generated_derivatives_test.cpp generated_derivatives_random_test.cpp
   generated_derivatives_tree7_test.cpp generated_derivatives_loop_test.cpp generated_regressor_test.cpp
   PROPERTIES COMPILE_OPTIONS -O0)
+# Every test unit parses gtest and Eigen (about 1.7 s of g++ each): once, precompiled. Not for
+# the units at -O0 above (a header precompiled at another optimisation level does not apply)
+target_precompile_headers(mbgen_tests PRIVATE <gtest/gtest.h> <Eigen/Dense>)
+set_source_files_properties(generated_derivatives_test.cpp generated_derivatives_random_test.cpp
+  generated_derivatives_tree7_test.cpp generated_derivatives_loop_test.cpp generated_regressor_test.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,
