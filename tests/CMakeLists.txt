@@ -111,6 +111,9 @@ mbgen_add_model(mbgen_arm3d_every_kind_separate MODEL ${PROJECT_SOURCE_DIR}/mode
   SEPARATE)
 foreach(m tree7_separate tree7_sym_separate arm3d_every_kind_separate)
   target_link_libraries(mbgen_${m}_instances PRIVATE mbgen_warnings)
+  if(MBGEN_TEST_OPT)
+    target_compile_options(mbgen_${m}_instances PRIVATE ${MBGEN_TEST_OPT})
+  endif()
   target_link_libraries(mbgen_tests PRIVATE mbgen_${m})
 endforeach()
 # These instantiate the large emitted derivative functions for many models, in double and

@@ -71,6 +71,25 @@ TEST(Regen, FreshGenerationReproducesGeneratedFolder) {
   EXPECT_EQ(files_under(kSource / "generated"), fresh);
 }
 
+// The shipped models keep their body frames; a random 3D tree is derived in frames turned to
+// put its joint axes along z (SymModel::with_axes_along_z): that path is reproducible too, in
+// separate processes, and says on stderr which frames it took.
+TEST(Regen, TurnedFramesAreReproducible) {
+  const fs::path run1 = scratch("regen_turned_1"), run2 = scratch("regen_turned_2");
+  std::string err;
+  for (const fs::path& out : {run1, run2}) {
+    const std::string args = "generate '" + (kSource / "tests" / "models" / "random_tree7.urdf").string() + "' --out '" +
+                             (out / "h").string() + "' --name tree7";
+    const auto r = out == run1 ? run_mbgen(out, args) : mbgen::test::run_generator(out, args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    err = r.err;
+  }
+  EXPECT_NE(err.find("body frames turned to put every joint axis along z"), std::string::npos) << err;
+  const std::set<fs::path> fresh = files_under(run1 / "h");
+  ASSERT_EQ(fresh, files_under(run2 / "h"));
+  for (const fs::path& f : fresh) EXPECT_EQ(slurp(run1 / "h" / f), slurp(run2 / "h" / f)) << f << " differs between two runs";
+}
+
 TEST(Regen, BannerNamesVersionModelAndHashButNoPathOrDate) {
   const std::string header = slurp(kSource / "generated" / "chinup14.hpp");
   EXPECT_NE(header.find("DO NOT EDIT"), std::string::npos);

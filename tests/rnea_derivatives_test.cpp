@@ -101,12 +101,12 @@ TEST(RneaDerivatives, SeededRandomTrees) {
                                           seed);
 }
 
-// the emitted headers say which form they hold: the random 7-dof tree gets the recursion
-// (it costs fewer flops there than forward mode) unrolled, and as loops over the tree with
-// --derivatives loop
+// the emitted headers say which form they hold: the random 5-dof tree gets the recursion
+// (it costs fewer flops there than forward mode) unrolled, and the 7-dof one as loops over the
+// tree with --derivatives loop
 TEST(RneaDerivatives, HeadersStateTheirForm) {
   const std::filesystem::path models = std::filesystem::path(MBGEN_BINARY_DIR) / "tests" / "mbgen_models";
-  const std::string unrolled = mbgen::test::slurp(models / "mbgen_tree7" / "tree7" / "derivatives.hpp");
+  const std::string unrolled = mbgen::test::slurp(models / "mbgen_tree5" / "tree5" / "derivatives.hpp");
   EXPECT_NE(unrolled.find("analytical Newton-Euler derivative recursion in world axes"), std::string::npos);
   const std::string loop = mbgen::test::slurp(models / "mbgen_tree7_loop" / "tree7_loop" / "derivatives.hpp");
   EXPECT_NE(unrolled.find("per entry), unrolled."), std::string::npos);

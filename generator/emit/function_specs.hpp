@@ -110,8 +110,11 @@ void use_directional_loop(FunctionSpec& idd, int n);
 /// (detail::inverse_dynamics_derivatives_loops), counted as they are written.
 OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<bool>& revolute);
 
-std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const Dynamics& d, Program& program,
-                                           DerivativeChoice choice = DerivativeChoice::kAuto);
+/// The derivative functions and the regressor. The partials, the directional derivative and the
+/// loops' world links are derived on `turned` (the model whose dynamics `d` is: `sm` or
+/// sm.with_axes_along_z()), the regressor on `sm` (its parameters are in the model's body frames).
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& turned, const Dynamics& d,
+                                           Program& program, DerivativeChoice choice = DerivativeChoice::kAuto);
 
 /// World-frame poses, CoM positions, velocities, accelerations and Jacobians of every body.
 std::vector<FunctionSpec> kinematics_specs(const SymModel& sm, const Kinematics& kin, const PartialVelocities& pv);

@@ -1,5 +1,6 @@
 #include "generate.hpp"
 
+#include "cse.hpp"
 #include "emit_function.hpp"
 #include "forward_dynamics.hpp"
 #include "function_specs.hpp"
@@ -36,6 +37,14 @@ bool is_identifier(const std::string& s) {
 
 namespace {
 
+// operations of M, V + G and tau together (what forward and inverse dynamics cost)
+long dynamics_flops(const Program& program, const Dynamics& d) {
+  std::vector<GiNaC::ex> all = d.mass_matrix;
+  all.insert(all.end(), d.bias.begin(), d.bias.end());
+  all.insert(all.end(), d.inverse_dynamics.begin(), d.inverse_dynamics.end());
+  return count_flops(program, all);
+}
+
 // derivation and emission, after generate_headers has checked the limits
 // (mimic: the reduced system of a model with mimic joints, else null)
 std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& options, const SymModel& sm,
@@ -46,13 +55,42 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   auto start = Clock::now();
-  const Dynamics d = derive_dynamics(sm, program);
-  progress(fmt::format("Newton-Euler/CRBA: {} temporaries, {:.2f} s", program.temps().size(), seconds(start)));
-  // Kane's method on the world kinematics that the kinematics functions emit
+  // the joint-space dynamics in the model's body frames or in frames turned to put every joint
+  // axis along z (SymModel::with_axes_along_z), whichever costs fewer operations for M, V + G
+  // and tau together (ties: the model's frames); the derivatives follow the choice. Both are
+  // counted in programs of their own, so that the chosen derivation alone enters `program`
+  // (a model that keeps its frames gets the same program, and header, as without the choice).
+  // With symbolic parameters the model's frames: the turned CoMs, inertias and origins would be
+  // sums of parameters, whose GiNaC normal form (the sign of their content) varies from run to run.
+  const SymModel turned = sm.with_axes_along_z();
+  long own_flops = 0, along_z_flops = 0;
+  if (options.mode == ParamMode::kNumeric) {
+    Program own_program, along_z_program;
+    for (Program* p : {&own_program, &along_z_program}) {
+      p->set_max_temporaries(options.max_temporaries);
+      p->set_interrupt_check(options.interrupted);
+    }
+    own_flops = dynamics_flops(own_program, derive_dynamics(sm, own_program));
+    along_z_flops = dynamics_flops(along_z_program, derive_dynamics(turned, along_z_program));
+  }
+  const SymModel* frames = along_z_flops < own_flops ? &turned : &sm;
+  const Dynamics d = derive_dynamics(*frames, program);
+  progress(fmt::format("Newton-Euler/CRBA: {} temporaries, {:.2f} s; in {}", program.temps().size(), seconds(start),
+                       options.mode == ParamMode::kSymbolic ? "the model's body frames (symbolic parameters)"
+                       : frames == &sm
+                           ? fmt::format("the model's body frames ({} operations for M, V + G and tau; {} with the axes "
+                                         "along z)", own_flops, along_z_flops)
+                           : fmt::format("body frames turned to put every joint axis along z ({} operations for M, "
+                                         "V + G and tau; {} in the model's frames)", along_z_flops, own_flops)));
+  // Kane's method on world kinematics (those of the kinematics functions in the model's frames)
   start = Clock::now();
   const Kinematics kin = derive_kinematics(sm, joint_frames(sm, program), program, KinematicsOrder::kAcceleration);
   const PartialVelocities pv = partial_velocities(sm, kin, program);
-  const Kane kane = kane_equations(sm, kin, program);
+  // (Kane's matrices are joint-space too: in the frames chosen for the dynamics)
+  const Kane kane = frames == &sm ? kane_equations(sm, kin, program)
+                                  : kane_equations(turned, derive_kinematics(turned, joint_frames(turned, program), program,
+                                                                             KinematicsOrder::kAcceleration),
+                                                   program);
   progress(fmt::format("kinematics and Kane: {} temporaries in all, {:.2f} s", program.temps().size(), seconds(start)));
   std::vector<FunctionSpec> specs{
       {"mass_matrix", "mass_matrix", "Joint-space mass matrix M(q) (composite rigid bodies).", {"q"},
@@ -68,7 +106,7 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
   for (FunctionSpec& s : kane_specs(kane)) specs.push_back(std::move(s));
   for (FunctionSpec& s : kinematics_specs(sm, kin, pv)) specs.push_back(std::move(s));
   start = Clock::now();
-  for (FunctionSpec& s : derivative_specs(sm, d, program, options.derivatives)) specs.push_back(std::move(s));
+  for (FunctionSpec& s : derivative_specs(sm, *frames, d, program, options.derivatives)) specs.push_back(std::move(s));
   progress(fmt::format("derivatives and regressor: {} temporaries in all, {:.2f} s", program.temps().size(),
                        seconds(start)));
   // constraint terms on the same world kinematics, with t the time symbol of the emitted functions
@@ -87,7 +125,7 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
       constraint_holonomic += std::string(constraint_holonomic.empty() ? "" : ", ") + (row.holonomic() ? "true" : "false");
     }
   }
-  const bool tree_loops = apply_tree_loops(specs, sm, program, options.dynamics);
+  const bool tree_loops = apply_tree_loops(specs, sm, *frames, program, options.dynamics);
   if (tree_loops) {
     const bool converted_fd = std::any_of(specs.begin(), specs.end(), [&](const FunctionSpec& s) {
       return s.name == "forward_dynamics" && s.template_file != forward_dynamics_template(model);

@@ -241,17 +241,18 @@ std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {
 
 }  // namespace
 
-bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Program& program, LoopChoice choice) {
+bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, const SymModel& frames, Program& program,
+                      LoopChoice choice) {
   const Model& model = sm.model();
   if (!model.mimics.empty() || choice == LoopChoice::kUnrolled) return false;
   const TreeLoopModel tm = tree_loop_model(sm);
   std::vector<Output> inputs;  // derived on first use
   const auto links = [&]() -> const std::vector<Output>& {
-    if (inputs.empty()) inputs = world_link_inputs(sm, tm, program, "links.");
+    if (inputs.empty()) inputs = world_link_inputs(frames, tm, program, "links.");
     return inputs;
   };
   bool used = false, directional = false;
-  KaneTreeLoops kane(sm, tm, program);  // the Jacobians and Kane's b and c (tree_loops_kane.cpp)
+  KaneTreeLoops kane(frames, tm, program);  // the Jacobians and Kane's b and c (tree_loops_kane.cpp)
   for (FunctionSpec& spec : specs) {
     if (kane.apply(spec, choice)) {
       used = true;
@@ -277,7 +278,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Prog
       spec.brief += kLoopsNote;
       spec.values.clear();
       spec.template_file = "tree_function.in";
-      parameter_loops(spec, sm, tm, links(), program);
+      parameter_loops(spec, sm, tm, world_link_inputs(sm, tm, program, "links."), program);  // one set of poses
       used = true;
       continue;
     } else if (name == "inverse_dynamics_directional") {

@@ -77,7 +77,10 @@ std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_t
 /// kane_a, inverse_dynamics, bias, coriolis, gravity, forward_dynamics and the loop
 /// forward_dynamics_derivatives' inputs; com_jacobians, angular_jacobians, kane_b and
 /// kane_c by tree_loops_kane.hpp). \return whether any spec uses the block of
-/// tree_loops_block (model_info.hpp must then hold it)
-bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, Program& program, LoopChoice choice);
+/// tree_loops_block (model_info.hpp must then hold it). The loops' world quantities (links,
+/// Kane's bodies) are derived on `frames` (sm or sm.with_axes_along_z(): the same world
+/// values), the regressor's body rotations on `sm` (its parameters are in sm's body frames).
+bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, const SymModel& frames, Program& program,
+                      LoopChoice choice);
 
 }  // namespace mbgen

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 
 namespace mbgen {
@@ -23,6 +24,31 @@ ex exact(double v) {
 }
 
 namespace {
+
+/// Q with Q e_z = a (a unit): Rz(gamma) Rx(alpha), columns (-a_y, a_x, 0) / s,
+/// (-a_x a_z, -a_y a_z, s^2) / s and a, s = |(a_x, a_y)|; exact for axes along x, y or z.
+Eigen::Matrix3d turn_z_to(const Eigen::Vector3d& a) {
+  const double s = std::hypot(a.x(), a.y());
+  Eigen::Matrix3d q = Eigen::Matrix3d::Identity();
+  if (s == 0.0) {
+    if (a.z() < 0) q.diagonal() << 1, -1, -1;
+    return q;
+  }
+  q.col(0) << -a.y() / s, a.x() / s, 0;
+  q.col(1) << -a.x() * a.z() / s, -a.y() * a.z() / s, s;
+  q.col(2) = a;
+  return q;
+}
+
+/// Q^T v, Q numeric
+sym::Vec3 transposed_times(const Eigen::Matrix3d& q, const sym::Vec3& v, const std::function<ex(double)>& constant) {
+  sym::Vec3 r;
+  for (int i = 0; i < 3; ++i) {
+    r[static_cast<std::size_t>(i)] = 0;
+    for (int k = 0; k < 3; ++k) r[static_cast<std::size_t>(i)] += constant(q(k, i)) * v[static_cast<std::size_t>(k)];
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -88,6 +114,47 @@ SymModel::SymModel(const Model& model, ParamMode mode, bool float_constants)
     joints.push_back(s);
   }
   for (int k = 0; k < 3; ++k) gravity[k] = constant(model.gravity[k]);
+}
+
+SymModel SymModel::with_axes_along_z() const {
+  SymModel r = *this;
+  const Model& model = *model_;
+  const auto constant = [this](double v) { return this->constant(v); };
+  const auto to_double = [](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e).to_double(); };
+  // each body's turn Q: x_old = Q x_new (the identity for the root and fixed joints)
+  std::vector<Eigen::Matrix3d> turn(model.bodies.size(), Eigen::Matrix3d::Identity());
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    if (model.joints[j].coordinate < 0) continue;
+    const sym::Vec3& a = joints[j].axis;
+    turn[static_cast<std::size_t>(model.joints[j].child)] = turn_z_to(Eigen::Vector3d(to_double(a[0]), to_double(a[1]), to_double(a[2])));
+  }
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const Joint& joint = model.joints[j];
+    const Eigen::Matrix3d& qp = turn[static_cast<std::size_t>(joint.parent)];
+    const Eigen::Matrix3d& qc = turn[static_cast<std::size_t>(joint.child)];
+    Eigen::Matrix3d rot;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) rot(a, b) = to_double(joints[j].rotation[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)]);
+    const Eigen::Matrix3d turned = qp.transpose() * rot * qc;
+    SymJoint& sj = r.joints[j];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) sj.rotation[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = constant(turned(a, b));
+    sj.xyz = transposed_times(qp, joints[j].xyz, constant);
+    if (joint.coordinate >= 0) sj.axis = {ex(0), ex(0), ex(1)};
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Eigen::Matrix3d& qb = turn[b];
+    SymBody& body = r.bodies[b];
+    body.com = transposed_times(qb, bodies[b].com, constant);
+    // Q^T I Q, symmetric by construction
+    sym::Mat3 iq;
+    for (std::size_t row = 0; row < 3; ++row) iq[row] = transposed_times(qb, bodies[b].inertia[row], constant);  // (I Q)^T rows
+    for (std::size_t row = 0; row < 3; ++row) {
+      const sym::Vec3 column{iq[0][row], iq[1][row], iq[2][row]};
+      body.inertia[row] = transposed_times(qb, column, constant);
+    }
+  }
+  return r;
 }
 
 }  // namespace mbgen

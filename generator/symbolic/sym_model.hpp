@@ -50,6 +50,21 @@ class SymModel {
   /// range of double. Emission always uses exact numbers (reproducible output).
   SymModel(const Model& model, ParamMode mode, bool float_constants = false);
 
+  /// \brief The same model with each body's frame turned about its origin so that the
+  /// axis of the joint that moves it is +z (a revolute joint turns by Rz(q), a prismatic one
+  /// slides along z), and with the body's CoM and inertia and its children's joint origins
+  /// rewritten in the turned frame. The joint-space quantities (M, V, G, tau and their
+  /// derivatives) are those of this model to rounding, and cheaper to derive: a motion
+  /// subspace e_z makes the axis products selections and Rz(q) has 4 trigonometric entries
+  /// where a general axis's rotation has 9. The turn is Rz(gamma) Rx(alpha) with
+  /// cos(alpha) = a_z, a signed permutation for an axis along x or y and the identity along
+  /// +z (the root, and bodies on fixed joints, keep their frames). Body-frame quantities
+  /// (poses, the regressor's parameters, constraint points) stay those of this model. (For
+  /// symbolic parameters the turned CoMs, inertias and origins are sums of parameter symbols:
+  /// the generator uses this for numeric parameters only.)
+  /// Shares the symbols (q, qd, qdd, parameters) with this model.
+  SymModel with_axes_along_z() const;
+
   const Model& model() const { return *model_; }
   ParamMode mode() const { return mode_; }
   int dof() const { return model_->dof(); }
