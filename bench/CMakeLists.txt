@@ -130,7 +130,11 @@ if(MBGEN_SLEEF_FOUND AND MBGEN_HOST_RUNS_AVX2)
       set(id ${model}_${variant})
       add_library(mbgen_bench_run_${id} STATIC sleef_bench.cpp)
       if(NOT variant STREQUAL "tu")
+        # Eigen's ABI switch: this unit shares Eigen's fixed-size instantiations with units built
+        # without AVX, and the linker keeps one of each; without it one that assumes 32-byte
+        # alignment can meet 16-byte aligned data (a crash in peers_bench, depending on the stack)
         target_compile_options(mbgen_bench_run_${id} PRIVATE -mavx2)
+        target_compile_definitions(mbgen_bench_run_${id} PRIVATE EIGEN_MAX_ALIGN_BYTES=16)
       endif()
       target_compile_definitions(mbgen_bench_run_${id} PRIVATE
         MBGEN_BENCH_SLEEF_MODEL=${model} MBGEN_BENCH_SLEEF_ID=${id} MBGEN_BENCH_SLEEF_HEADER="${id}.hpp")
