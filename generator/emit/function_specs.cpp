@@ -285,7 +285,7 @@ void use_directional_loop(FunctionSpec& idd, int n) {
   idd.calls = {{"inverse_dynamics_directional", 2L * n}};
 }
 
-std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& turned, const Dynamics& d,
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& frames, const Dynamics& d,
                                            Program& program, DerivativeChoice choice) {
   const int n = sm.dof();
   // forward mode only where its work is moderate, past that the world recursion alone when
@@ -296,18 +296,18 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& t
   InverseDynamicsPartials id;
   bool unrolled = false;
   if (choice != DerivativeChoice::kLoop && small) {
-    id = inverse_dynamics_partials(turned, d, program, &method);
+    id = inverse_dynamics_partials(frames, d, program, &method);
     std::vector<GiNaC::ex> entries = id.dtau_dq;
     entries.insert(entries.end(), id.dtau_dqd.begin(), id.dtau_dqd.end());
     unrolled = choice == DerivativeChoice::kUnrolled || count_flops(program, entries) <= kMaxUnrolledDerivativeFlops;
   } else if (choice == DerivativeChoice::kUnrolled) {
-    id = rnea_partials_world(turned, joint_frames(turned, program), program);
+    id = rnea_partials_world(frames, joint_frames(frames, program), program);
     unrolled = true;
   }
   std::vector<FunctionSpec> specs;
 
   // the directional derivative, and the inverse dynamics of the inertial parameters
-  const InverseDynamicsDirectional dir = inverse_dynamics_directional(turned, d, program);
+  const InverseDynamicsDirectional dir = inverse_dynamics_directional(frames, d, program);
   specs.push_back({"inverse_dynamics_directional", "derivatives",
                    "Directional derivative of the inverse dynamics: dtau = (d tau / d q) dq + (d tau / d qd) dqd\n"
                    "/// at (q, qd, qdd), one forward-mode sweep of the inverse dynamics' program.",
@@ -335,7 +335,7 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& t
     idd.brief += "\n/// The analytical Newton-Euler derivative recursion in world axes (one or two 6-vector dot\n"
                  "/// products per entry) as loops over the tree: the joints' world axes and origins and the links'\n"
                  "/// inertias straight-line, the spatial algebra numeric (compiles in seconds at any size).";
-    const TreeLoopModel tm = tree_loop_model(turned);
+    const TreeLoopModel tm = tree_loop_model(frames);
     const CoordinateTree& tree = tm.tree;
     const std::vector<bool>& revolute = tm.revolute;
     std::string flags;
@@ -346,7 +346,7 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& t
                                        format_double(g.is_zero() ? 0.0 : -GiNaC::ex_to<GiNaC::numeric>(g.evalf()).to_double()));
     idd.template_file = "inverse_dynamics_derivatives_loop.in";
     idd.template_inputs = {"qd", "qdd"};
-    idd.extra = world_link_inputs(turned, tm, program);
+    idd.extra = world_link_inputs(frames, tm, program);
     idd.template_values = {{"COORDINATES", int_list(tree.coordinate)},
                            {"PARENTS", int_list(tree.parent)},
                            {"REVOLUTE", flags},

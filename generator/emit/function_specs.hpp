@@ -111,9 +111,9 @@ void use_directional_loop(FunctionSpec& idd, int n);
 OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<bool>& revolute);
 
 /// The derivative functions and the regressor. The partials, the directional derivative and the
-/// loops' world links are derived on `turned` (the model whose dynamics `d` is: `sm` or
+/// loops' world links are derived on `frames` (the model whose dynamics `d` is: `sm` or
 /// sm.with_axes_along_z()), the regressor on `sm` (its parameters are in the model's body frames).
-std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& turned, const Dynamics& d,
+std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& frames, const Dynamics& d,
                                            Program& program, DerivativeChoice choice = DerivativeChoice::kAuto);
 
 /// World-frame poses, CoM positions, velocities, accelerations and Jacobians of every body.
