@@ -57,26 +57,32 @@ mbgen_add_model(mbgen_free2d_walker MODEL models/free2d_walker.yaml NAME free2d_
 target_link_libraries(mbgen_tests PRIVATE mbgen_floating_base mbgen_free2d_walker)
 # Mimic joints: two models with <mimic> and the same files without it, generated as
 # users get them; mimic_joint_test projects the full ones with the mimic Jacobian.
-# (the hand also with symbolic parameters, with the derivative functions as loops and
-# with constraint rows on its mimic joints; mimic_chain24's 22 coordinates get the
-# forward dynamics as loops)
+# (the hand also with symbolic parameters, with the derivative functions as loops, with
+# every function that has a loop form as loops over the full tree (numeric and symbolic
+# parameters), and with constraint rows on its mimic joints; mimic_chain24's 22 coordinates
+# get the forward dynamics as loops)
 foreach(m mimic_chain mimic_chain_full mimic_hand mimic_hand_full mimic_chain24 mimic_chain24_full)
   mbgen_add_model(mbgen_${m} MODEL models/${m}.urdf NAME ${m})
   target_link_libraries(mbgen_tests PRIVATE mbgen_${m})
 endforeach()
 mbgen_add_model(mbgen_mimic_hand_sym MODEL models/mimic_hand.urdf NAME mimic_hand_sym PARAMS symbolic)
 mbgen_add_model(mbgen_mimic_hand_loop MODEL models/mimic_hand.urdf NAME mimic_hand_loop DERIVATIVES loop)
+mbgen_add_model(mbgen_mimic_hand_tree MODEL models/mimic_hand.urdf NAME mimic_hand_tree DERIVATIVES loop DYNAMICS loop)
+mbgen_add_model(mbgen_mimic_hand_tree_sym MODEL models/mimic_hand.urdf NAME mimic_hand_tree_sym PARAMS symbolic
+  DERIVATIVES loop DYNAMICS loop)
 foreach(m mimic_hand mimic_hand_full)
   mbgen_add_model(mbgen_${m}_constrained MODEL models/${m}.urdf NAME ${m}_constrained
     CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/mimic_hand.constraints.yaml)
 endforeach()
-target_link_libraries(mbgen_tests PRIVATE mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_hand_constrained
+target_link_libraries(mbgen_tests PRIVATE mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_hand_tree
+  mbgen_mimic_hand_tree_sym mbgen_mimic_hand_constrained
   mbgen_mimic_hand_full_constrained)
 # the same test alone, for a quick run without building the whole suite (not in ctest:
 # mbgen_tests holds it)
 add_executable(mbgen_mimic_tests EXCLUDE_FROM_ALL mimic_joint_test.cpp)
 target_link_libraries(mbgen_mimic_tests PRIVATE mbgen::model mbgen_mimic_chain mbgen_mimic_chain_full mbgen_mimic_hand
-  mbgen_mimic_hand_full mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_chain24 mbgen_mimic_chain24_full
+  mbgen_mimic_hand_full mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_hand_tree mbgen_mimic_hand_tree_sym
+  mbgen_mimic_chain24 mbgen_mimic_chain24_full
   mbgen_mimic_hand_constrained mbgen_mimic_hand_full_constrained GTest::gtest_main mbgen_warnings)
 target_include_directories(mbgen_mimic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mbgen_mimic_tests PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -15,6 +15,8 @@
 #include "mimic_hand_full_constrained.hpp"
 #include "mimic_hand_loop.hpp"
 #include "mimic_hand_sym.hpp"
+#include "mimic_hand_tree.hpp"
+#include "mimic_hand_tree_sym.hpp"
 
 #include "cli_runner.hpp"
 #include "model_io.hpp"
@@ -95,6 +97,8 @@ MBGEN_MIMIC_FUNCTIONS(mimic_hand, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_full, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_sym, MBGEN_FORWARD_WITH_PARAMETERS)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_loop, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_tree, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(mimic_hand_tree_sym, MBGEN_FORWARD_WITH_PARAMETERS)
 MBGEN_MIMIC_FUNCTIONS(mimic_chain24, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_chain24_full, MBGEN_FORWARD)
 #undef MBGEN_FORWARD_WITH_PARAMETERS
@@ -279,13 +283,31 @@ TEST(MimicJoint, CrossBranchMimicsAreTheProjectedFullHand) {
 }
 
 // with the parameters read at run time, and with the derivative functions as loops
-// (inverse_dynamics_directional per column, inverse_dynamics_from_parameters per parameter)
+// (the derivative recursion on the full tree, inverse_dynamics_from_parameters per parameter)
 TEST(MimicJoint, SymbolicParametersGiveTheSameReducedSystem) {
   check_reduced_system<mimic_hand_sym_functions, mimic_hand_full_functions>(hand_map(), 13);
 }
 
 TEST(MimicJoint, DerivativesAsLoopsGiveTheSameReducedSystem) {
   check_reduced_system<mimic_hand_loop_functions, mimic_hand_full_functions>(hand_map(), 14);
+}
+
+// every function that has a loop form as loops over the full tree (every joint a coordinate),
+// mapped at their boundary; the forward dynamics factor the reduced M from those loops
+TEST(MimicJoint, TreeLoopsGiveTheSameReducedSystem) {
+  check_reduced_system<mimic_hand_tree_functions, mimic_hand_full_functions>(hand_map(), 16);
+}
+
+TEST(MimicJoint, TreeLoopsWithSymbolicParametersGiveTheSameReducedSystem) {
+  check_reduced_system<mimic_hand_tree_sym_functions, mimic_hand_full_functions>(hand_map(), 17);
+}
+
+// and the header holds the loops of the full tree (kTreeDof exists only where a function uses them)
+TEST(MimicJoint, TreeLoopsRunOnTheFullTree) {
+  namespace tree = mbgen::models::mimic_hand_tree;
+  static_assert(tree::kDof == 3 && tree::detail::kFullDof == 5 && tree::detail::kTreeDof == 5);
+  EXPECT_EQ(tree::detail::kFullSource[4], 2);  // thumb = 3 finger_l - 0.2
+  EXPECT_EQ(tree::detail::kFullMultiplier[4], 3.0);
 }
 
 // 22 coordinates: forward dynamics and its derivatives as loops over the dense factor

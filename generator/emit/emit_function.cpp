@@ -312,7 +312,6 @@ EmittedFunction emit_function(const Program& program, const FunctionSpec& spec, 
       values.emplace("PARTIALS",  // unless on the links of the tree loops (tree_loops.cpp)
                      fmt::format("inverse_dynamics_derivatives(q.template cast<S>(), qd.template cast<S>(), {}.qdd{})",
                                  spec.result, mode == ParamMode::kSymbolic ? ", p" : ""));
-    if (file == "inverse_dynamics_derivatives_directional.in") values.emplace("P", mode == ParamMode::kSymbolic ? ", p" : "");
   } else if (file == "regressor_loop.in") {
     const bool blocks = values.erase("BLOCKS") > 0;
     values.emplace("RETURN_TYPE", blocks ? fmt::format("std::array<Eigen::Matrix<{}, kDof, 10>, kMovingBodyCount>", sig.scalar)

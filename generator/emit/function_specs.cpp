@@ -105,18 +105,25 @@ void use_loop_factorisation(FunctionSpec& fd, const CoordinateTree& tree) {
   fd.template_ops = ltdl_loop_ops(tree);
 }
 
+FunctionSpec forward_dynamics_loop_spec(const CoordinateTree& tree) {
+  FunctionSpec fd{"forward_dynamics", "forward_dynamics", std::string(kForwardDynamicsBrief) + "as loops over the tree.",
+                  {"q", "qd", "tau"}, "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd",
+                  vector_shape(static_cast<int>(tree.coordinate.size())), {}, kDynamicsPre};
+  use_loop_factorisation(fd, tree);
+  return fd;
+}
+
 FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program) {
   const int n = sm.dof();
-  FunctionSpec fd{"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
-                  "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd", vector_shape(n), {},
-                  kDynamicsPre, {}, forward_dynamics_template(sm.model())};
   if (forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
     const CoordinateTree tree = coordinate_tree(sm.model());
-    fd.brief += "as loops over the tree.";
-    use_loop_factorisation(fd, tree);
+    FunctionSpec fd = forward_dynamics_loop_spec(tree);
     fd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
     return fd;
   }
+  FunctionSpec fd{"forward_dynamics", "forward_dynamics", kForwardDynamicsBrief, {"q", "qd", "tau"},
+                  "qdd, kDof: joint accelerations; all NaN when a pivot of M is not positive", "qdd", vector_shape(n), {},
+                  kDynamicsPre, {}, forward_dynamics_template(sm.model())};
   std::vector<GiNaC::ex> tau;
   for (int k = 0; k < n; ++k) tau.push_back(GiNaC::realsymbol(fmt::format("tau[{}]", k)));
   const ForwardDynamicsSolve solve = ltdl_forward_dynamics(sm, d.mass_matrix, d.bias, tau, program);
@@ -175,6 +182,16 @@ OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<b
   return ops;
 }
 
+void use_loop_solves(FunctionSpec& fdd, const CoordinateTree& tree) {
+  const auto n = static_cast<long>(tree.coordinate.size());
+  fdd.template_values = packed_tree_values(tree);
+  fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
+  fdd.template_file = "forward_dynamics_derivatives_loop.in";
+  fdd.template_inputs = {"q", "qd", "tau"};
+  fdd.template_ops += ltdl_loop_ops(tree);
+  fdd.calls = {{"inverse_dynamics_derivatives", 1}};
+}
+
 FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
                                                Program& program) {
   const int n = sm.dof();
@@ -188,14 +205,14 @@ FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamic
   fdd.result_struct = "ForwardDynamicsDerivatives";
   const CoordinateTree tree = coordinate_tree(sm.model());
   if (!id || forward_dynamics_form(sm.model()) == ForwardDynamicsForm::kLoop) {
-    fdd.template_values = packed_tree_values(tree);
-    fdd.template_ops = ltdl_solve_loop_ops(tree, 3L * n);
-    fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
-    fdd.template_file = "forward_dynamics_derivatives_loop.in";
-    fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
-    fdd.template_inputs = {"q", "qd", "tau"};
-    fdd.template_ops += ltdl_loop_ops(tree);
-    fdd.calls = {{"inverse_dynamics_derivatives", 1}};
+    use_loop_solves(fdd, tree);
+    if (d.mass_matrix.empty()) {
+      fdd.brief += "\n/// M and V + G by the loops over the tree of model_info.hpp, then the factorisation and all solves"
+                   "\n/// as loops.";
+    } else {
+      fdd.brief += "\n/// M, V + G straight-line, then the factorisation and all solves as loops over the tree.";
+      fdd.extra = ltdl_loop_inputs(tree, d.mass_matrix, d.bias);
+    }
   } else {
     fdd.brief += "\n/// The factorisation, the forward dynamics, M^-1 (by the tree's sparsity) and the partials\n"
                  "/// straight-line, then the solves of the partials' structurally non-zero columns, two at a time.";
@@ -274,16 +291,9 @@ FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamic
   return fdd;
 }
 
-void use_directional_loop(FunctionSpec& idd, int n) {
-  idd.brief = idd.brief.substr(0, idd.brief.find(kDerivativeConvention)) + kDerivativeConvention +
-              "\n/// One inverse_dynamics_directional per column (a loop).";
-  idd.template_file = "inverse_dynamics_derivatives_directional.in";
-  idd.template_inputs = {"q", "qd", "qdd", "p"};
-  idd.extra.clear();
-  idd.template_values.clear();
-  idd.template_ops = {};
-  idd.calls = {{"inverse_dynamics_directional", 2L * n}};
-}
+const char* const kPartialsLoopReturn =
+    "  return detail::inverse_dynamics_derivatives_loops<S>(axis, origin, moment, inertia, mass, qd.template cast<S>(),\n"
+    "                                                       qdd.template cast<S>());\n";
 
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& frames, const Dynamics& d,
                                            Program& program, DerivativeChoice choice) {
@@ -353,7 +363,9 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& f
                            {"ROW_STARTS", int_list(tree.row_start)},
                            {"ROWS", int_list(tree.row)},
                            {"PACKED", std::to_string(tree.row.size())},
-                           {"ROOT_ACCELERATION", root_acceleration}};
+                           {"ROOT_ACCELERATION", root_acceleration},
+                           {"N", "kDof"},
+                           {"RETURN", kPartialsLoopReturn}};
     idd.template_ops = world_recursion_loop_ops(tree, revolute);
   }
   specs.push_back(std::move(idd));

@@ -84,27 +84,28 @@ std::map<std::string, std::string> packed_tree_values(const CoordinateTree& tree
 /// are then the spec's `extra` (ltdl_loop_inputs, or the tree loops' inputs and fill).
 void use_loop_factorisation(FunctionSpec& fd, const CoordinateTree& tree);
 
+/// forward_dynamics as the loop factorisation over `tree`, without its inputs (`extra`: M's
+/// packed rows and V + G, or the tree loops' links and fill).
+FunctionSpec forward_dynamics_loop_spec(const CoordinateTree& tree);
+
+/// Makes forward_dynamics_derivatives the loop factorisation and solves over `tree`
+/// (forward_dynamics_derivatives_loop.in, the partials by a call of inverse_dynamics_derivatives),
+/// without its inputs (`extra`, as forward_dynamics_loop_spec).
+void use_loop_solves(FunctionSpec& fdd, const CoordinateTree& tree);
+
 /// forward_dynamics of the system `sm` (its model gives the tree of the L^T D L factor);
 /// the unrolled form adds its L^T D L to `program`.
 FunctionSpec forward_dynamics_spec(const SymModel& sm, const Dynamics& d, Program& program);
 
 /// forward_dynamics_derivatives of the system `sm`: straight-line from the partials `id`
-/// where given and the tree allows, else loops calling inverse_dynamics_derivatives.
+/// where given and the tree allows, else loops calling inverse_dynamics_derivatives. With M
+/// of `d` empty, the loops without their inputs (the caller gives them: the tree loops' links
+/// and fill of a mimic model).
 FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamics& d, const InverseDynamicsPartials* id,
                                                Program& program);
 
 /// bias (V + G) and forward_dynamics; the unrolled form adds its L^T D L to `program`.
 std::vector<FunctionSpec> dynamics_extra_specs(const SymModel& sm, const Dynamics& d, Program& program);
-
-/// inverse_dynamics_derivatives, forward_dynamics_derivatives, regressor and
-/// inertial_parameters; the unrolled forward-dynamics derivatives add their solves to `program`.
-/// \param choice: unrolled or loops by their size (kAuto: kMaxUnrolledDerivativeFlops, and
-/// derivative_form for the regressor), or one form for all
-/// Makes inverse_dynamics_derivatives (its loop form) a loop over inverse_dynamics_directional,
-/// 2n calls (templates/inverse_dynamics_derivatives_directional.in): for the reduced system of a
-/// mimic model, whose directional derivative is projected where the recursion's loops over the
-/// full tree's arrays would not be. n: the reduced dof.
-void use_directional_loop(FunctionSpec& idd, int n);
 
 /// The arithmetic of the loops of inverse_dynamics_derivatives_loop.in
 /// (detail::inverse_dynamics_derivatives_loops), counted as they are written.
@@ -113,6 +114,9 @@ OpCount world_recursion_loop_ops(const CoordinateTree& tree, const std::vector<b
 /// The derivative functions and the regressor. The partials, the directional derivative and the
 /// loops' world links are derived on `frames` (the model whose dynamics `d` is: `sm` or
 /// sm.with_axes_along_z()), the regressor on `sm` (its parameters are in the model's body frames).
+/// The unrolled forward-dynamics derivatives add their solves to `program`.
+/// \param choice: unrolled or loops by their size (kAuto: kMaxUnrolledDerivativeFlops, and
+/// derivative_form for the regressor), or one form for all
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& frames, const Dynamics& d,
                                            Program& program, DerivativeChoice choice = DerivativeChoice::kAuto);
 

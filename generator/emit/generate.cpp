@@ -126,9 +126,16 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     }
   }
   const bool tree_loops = apply_tree_loops(specs, sm, *frames, program, options.dynamics);
+  if (mimic) {
+    start = Clock::now();
+    mimic->reduce(specs, program);
+    progress(fmt::format("reduced to {} independent coordinates ({} mimic joints): {} temporaries in all, {:.2f} s",
+                         mimic->reduction().dof(), model.mimics.size(), program.temps().size(), seconds(start)));
+  }
   if (tree_loops) {
+    const std::string default_fd = forward_dynamics_template(mimic ? mimic->factor_tree() : model);
     const bool converted_fd = std::any_of(specs.begin(), specs.end(), [&](const FunctionSpec& s) {
-      return s.name == "forward_dynamics" && s.template_file != forward_dynamics_template(model);
+      return s.name == "forward_dynamics" && s.template_file != default_fd;
     });
     std::vector<std::string> extra{"tree_loops.in", "tree_function.in"};
     if (converted_fd) extra.emplace_back("forward_dynamics_loop.in");
@@ -138,12 +145,6 @@ std::vector<GeneratedFile> emit_all(const Model& model, const GenerateOptions& o
     for (const std::string& t : extra) hashed += t + '\0' + tpl[t] + '\0';
   }
   const std::string hash = sha256_hex(hashed);
-  if (mimic) {
-    start = Clock::now();
-    mimic->reduce(specs, program);
-    progress(fmt::format("reduced to {} independent coordinates ({} mimic joints): {} temporaries in all, {:.2f} s",
-                         mimic->reduction().dof(), model.mimics.size(), program.temps().size(), seconds(start)));
-  }
 
   std::vector<EmittedFunction> functions;
   CseCache cache;  // the functions share most of the program's nodes
@@ -282,15 +283,12 @@ std::vector<GeneratedFile> generate_headers(const Model& model, const GenerateOp
       forward_dynamics_template(model.mimics.empty() ? model : MimicSystem::factor_tree_of(model)),
       "forward_dynamics_derivatives.in",
       "forward_dynamics_derivatives_loop.in", "inverse_dynamics_derivatives_loop.in", "regressor_loop.in"};
-  // (only the forward-dynamics template the model uses: editing the other changes none of its bytes;
-  // the directional loop only for mimic models, see MimicSystem::reduce)
+  // (only the forward-dynamics template the model uses: editing the other changes none of its bytes)
   std::map<std::string, std::string> tpl;
   std::string hashed = options.model_text + '\0' + options.option_summary + '\0';
   if (options.constraints.size() > 0)
     hashed += std::string("constraints") + '\0' + options.constraints_file_name + '\0' + options.constraints_text + '\0';
-  std::vector<std::string> used_templates = template_names;
-  if (!model.mimics.empty()) used_templates.emplace_back("inverse_dynamics_derivatives_directional.in");
-  for (const std::string& t : used_templates) {
+  for (const std::string& t : template_names) {
     tpl[t] = read_text_file(options.template_dir / t);
     hashed += t + '\0' + tpl[t] + '\0';
   }

@@ -1,6 +1,7 @@
 #include "mimic_system.hpp"
 
 #include "emit_cpp.hpp"
+#include "tree_loops.hpp"
 
 #include <fmt/format.h>
 
@@ -33,6 +34,13 @@ Model chain_of(int n, const std::string& name) {
   }
   m.bodies[0].name = "root";
   return m;
+}
+
+// doubles for an array initialiser, 8 to a line
+std::string double_list(const std::vector<double>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i % 8 ? ", " : i ? ",\n      " : "\n      ") + format_double(v[i]);
+  return s;
 }
 
 // how a result's rows and columns map: generalised forces by A^T, coordinates by A
@@ -162,8 +170,50 @@ std::string MimicSystem::table() const {
       "/// Number of mimic joints.\n"
       "inline constexpr int kMimicCount = {};\n\n"
       "/// The mimic joints, in the model file's order.\n"
-      "inline constexpr std::array<MimicJoint, kMimicCount> kMimics = {{{{\n    {}}}}};\n",
-      m.mimics.size(), rows);
+      "inline constexpr std::array<MimicJoint, kMimicCount> kMimics = {{{{\n    {}}}}};\n\n"
+      "namespace detail {{\n\n"
+      "/// The full system, every joint a coordinate (the model's order): full coordinate k is\n"
+      "/// kFullMultiplier[k] * q[kFullSource[k]], plus the mimic's offset for a position. The loop\n"
+      "/// forms run on the full tree and map at their boundary (q_full = A q + b, tau = A^T tau_full).\n"
+      "inline constexpr int kFullDof = {};\n"
+      "inline constexpr std::array<int, kFullDof> kFullSource = {{{}}};\n"
+      "inline constexpr std::array<double, kFullDof> kFullMultiplier = {{{}}};\n\n"
+      "/// A v: the full system's velocities or accelerations (kFullDof mul).\n"
+      "template <class S, class Derived>\n"
+      "Eigen::Matrix<S, kFullDof, 1> full_rates(const Eigen::MatrixBase<Derived>& v) {{\n"
+      "  Eigen::Matrix<S, kFullDof, 1> full;\n"
+      "  for (int k = 0; k < kFullDof; ++k) full[k] = S(kFullMultiplier[k]) * S(v[kFullSource[k]]);\n"
+      "  return full;\n"
+      "}}\n\n"
+      "/// A^T f: the full system's generalised forces on the coordinates (kFullDof mul and add).\n"
+      "template <class S>\n"
+      "Eigen::Matrix<S, kDof, 1> reduced_forces(const Eigen::Matrix<S, kFullDof, 1>& f) {{\n"
+      "  Eigen::Matrix<S, kDof, 1> r = Eigen::Matrix<S, kDof, 1>::Zero();\n"
+      "  for (int k = 0; k < kFullDof; ++k) r[kFullSource[k]] += S(kFullMultiplier[k]) * f[k];\n"
+      "  return r;\n"
+      "}}\n\n"
+      "/// A^T X A (2 kFullDof^2 mul, kFullDof^2 add).\n"
+      "template <class S>\n"
+      "Eigen::Matrix<S, kDof, kDof> reduced_matrix(const Eigen::Matrix<S, kFullDof, kFullDof>& x) {{\n"
+      "  Eigen::Matrix<S, kDof, kDof> r = Eigen::Matrix<S, kDof, kDof>::Zero();\n"
+      "  for (int c = 0; c < kFullDof; ++c)\n"
+      "    for (int k = 0; k < kFullDof; ++k)\n"
+      "      r(kFullSource[k], kFullSource[c]) += S(kFullMultiplier[k] * kFullMultiplier[c]) * x(k, c);\n"
+      "  return r;\n"
+      "}}\n\n"
+      "/// The partial derivatives of the full system's inverse dynamics (its coordinates).\n"
+      "template <class S>\n"
+      "struct FullInverseDynamicsDerivatives {{\n"
+      "  Eigen::Matrix<S, kFullDof, kFullDof> dtau_dq;\n"
+      "  Eigen::Matrix<S, kFullDof, kFullDof> dtau_dqd;\n"
+      "}};\n\n"
+      "/// The reduced system's partials, A^T (d tau / d x) A.\n"
+      "template <class S>\n"
+      "InverseDynamicsDerivatives<S> reduced_partials(const FullInverseDynamicsDerivatives<S>& full) {{\n"
+      "  return {{reduced_matrix<S>(full.dtau_dq), reduced_matrix<S>(full.dtau_dqd)}};\n"
+      "}}\n\n"
+      "}}  // namespace detail\n",
+      m.mimics.size(), rows, map_.full_dof(), int_list(map_.source), double_list(map_.factor));
 }
 
 std::vector<std::string> MimicSystem::relations() const {
@@ -237,6 +287,9 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
   };
   Dynamics d;
   d.n = map_.dof();
+  std::vector<Output> links;  // the tree loops' straight-line inputs, where M or V + G use them
+  bool partials_loops = false;  // inverse_dynamics_derivatives as loops (and their arithmetic)
+  OpCount partials_ops;
   InverseDynamicsPartials id;
   bool unrolled_partials = false;
   for (FunctionSpec& s : specs) {
@@ -255,21 +308,68 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
       id.dtau_dqd = s.fields[1].values;
       unrolled_partials = true;
     } else if (s.name == "inverse_dynamics_derivatives") {
-      use_directional_loop(s, map_.dof());
+      reduce_partials_loops(s);
+      partials_loops = true;
+      partials_ops = s.template_ops;
     }
+    // M or V + G as loops over the full tree: the forward dynamics reduce them from the same loops
+    if ((s.name == "mass_matrix" || s.name == "bias") && s.template_file == "tree_function.in" && links.empty())
+      links = s.extra;
   }
   const char* const kDense =
       "\n/// With mimic joints M is that of the reduced system, which couples the branches a mimic joins:\n"
       "/// the factorisation is the dense one (no tree sparsity assumed).";
+  const TreeLoopModel tm = tree_loop_model(full);
+  const auto on_tree_loops = [&](FunctionSpec& s) {
+    s.extra = links;
+    s.template_values["LINKS"] = "  detail::TreeLinks<S> links;\n";
+    s.template_values["FILL"] = reduced_dynamics_fill();
+    s.template_ops += reduced_dynamics_fill_ops(tm);
+  };
   for (FunctionSpec& s : specs) {
     if (s.name == "forward_dynamics") {
-      s = forward_dynamics_spec(red, d, program);
+      if (links.empty()) {
+        s = forward_dynamics_spec(red, d, program);
+      } else {
+        s = forward_dynamics_loop_spec(coordinate_tree(*chain_));
+        s.template_inputs.emplace_back("qd");
+        on_tree_loops(s);
+        s.brief += "\n/// M and V + G by the loops over the full tree (model_info.hpp, detail::tree_*), reduced.";
+      }
       s.brief += kDense;
     } else if (s.name == "forward_dynamics_derivatives") {
-      s = forward_dynamics_derivatives_spec(red, d, unrolled_partials ? &id : nullptr, program);
+      if (links.empty()) {
+        s = forward_dynamics_derivatives_spec(red, d, unrolled_partials ? &id : nullptr, program);
+      } else {
+        s = forward_dynamics_derivatives_spec(red, Dynamics{}, nullptr, program);
+        on_tree_loops(s);
+        if (partials_loops) {  // the partials from their loops on the same links, not a call computing them again
+          s.template_values["PARTIALS"] = fmt::format(
+              "detail::reduced_partials<S>(detail::inverse_dynamics_derivatives_loops<S>(\n"
+              "      links.axis, links.origin, links.moment, links.inertia, links.mass, detail::full_rates<S>(qd),\n"
+              "      detail::full_rates<S>({}.qdd)))",
+              s.result);
+          s.calls.clear();
+          s.template_ops += partials_ops;
+          s.brief += "\n/// The partials by the loops of inverse_dynamics_derivatives on the same links.";
+        }
+      }
       s.brief += kDense;
     }
   }
+}
+
+void MimicSystem::reduce_partials_loops(FunctionSpec& idd) const {
+  // the world recursion's loops on the full tree at A qd, A qdd, then A^T (d tau / d x) A
+  idd.template_values["N"] = "detail::kFullDof";
+  idd.template_values["RESULT_TYPE"] = "detail::FullInverseDynamicsDerivatives<S>";  // of the loops
+  idd.template_values["RETURN"] =
+      "  return detail::reduced_partials<S>(detail::inverse_dynamics_derivatives_loops<S>(\n"
+      "      axis, origin, moment, inertia, mass, detail::full_rates<S>(qd), detail::full_rates<S>(qdd)));\n";
+  const long n = map_.full_dof();
+  idd.template_ops.muls += 2 * n + 2 * (2 * n * n);
+  idd.template_ops.adds += 2 * (n * n);
+  idd.brief += "\n/// With mimic joints on the full tree (every joint a coordinate), then A^T (d tau / d x) A.";
 }
 
 }  // namespace mbgen

@@ -2,6 +2,7 @@
 
 #include "joint_frames.hpp"
 #include "kinematics.hpp"
+#include "mimic.hpp"
 #include "templates.hpp"
 #include "tree_loops_kane.hpp"
 
@@ -19,7 +20,8 @@ long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values)
 }
 
 bool use_tree_loop(LoopChoice choice, const Model& model, const Program& program, const std::vector<GiNaC::ex>& values) {
-  if (!model.mimics.empty() || choice == LoopChoice::kUnrolled) return false;
+  (void)model;
+  if (choice == LoopChoice::kUnrolled) return false;
   return choice == LoopChoice::kLoop || unrolled_cost(program, values) > kMaxUnrolledCost;
 }
 
@@ -30,9 +32,104 @@ std::string int_list(const std::vector<int>& v) {
 }
 
 TreeLoopModel tree_loop_model(const SymModel& sm) {
-  TreeLoopModel tm{coordinate_tree(sm.model()), {}};
+  TreeLoopModel tm{coordinate_tree(sm.model()), {}, !sm.model().mimics.empty()};
   for (const int k : tm.tree.coordinate) tm.revolute.push_back(sm.model().coordinate_joint(k).type == JointType::kRevolute);
   return tm;
+}
+
+namespace {
+
+// code indented by `by` more
+std::string indent(const std::string& code, const std::string& by) {
+  std::string out;
+  for (std::size_t at = 0; at < code.size();) {
+    const std::size_t end = code.find('\n', at);
+    out += by + code.substr(at, end - at + 1);
+    at = end == std::string::npos ? code.size() : end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string full_rates_code(const TreeLoopModel& tm, const std::string& rates) {
+  return tm.mimic ? fmt::format("detail::full_rates<S>({})", rates) : rates + ".template cast<S>()";
+}
+
+OpCount full_rates_ops(const TreeLoopModel& tm) {
+  OpCount ops;
+  if (tm.mimic) ops.muls = static_cast<long>(tm.tree.coordinate.size());
+  return ops;
+}
+
+std::string reduced_mass_matrix_code(const std::string& packed, const std::string& result) {
+  return fmt::format(
+      "  // A^T M A from the full tree's packed rows\n"
+      "  {1}.setZero();\n"
+      "  for (int i = 0; i < detail::kTreeDof; ++i)\n"
+      "    for (int t = detail::kTreeRowStart[i]; t < detail::kTreeRowStart[i + 1]; ++t) {{\n"
+      "      const int r = detail::kTreeCoordinate[i], c = detail::kTreeCoordinate[detail::kTreeRow[t]];\n"
+      "      const S w = S(detail::kFullMultiplier[r] * detail::kFullMultiplier[c]) * {0}[t];\n"
+      "      {1}(detail::kFullSource[r], detail::kFullSource[c]) += w;\n"
+      "      if (r != c) {1}(detail::kFullSource[c], detail::kFullSource[r]) += w;\n"
+      "    }}\n",
+      packed, result);
+}
+
+// 2 mul per packed entry, 1 add on the diagonal (the first of each row) and 2 off it
+OpCount reduced_mass_matrix_ops(const TreeLoopModel& tm) {
+  const auto packed = static_cast<long>(tm.tree.row.size()), n = static_cast<long>(tm.tree.coordinate.size());
+  OpCount ops;
+  ops.muls = 2 * packed;
+  ops.adds = 2 * packed - n;
+  return ops;
+}
+
+std::string inverse_dynamics_loops(const TreeLoopModel& tm, const std::string& result, bool velocity, bool acceleration,
+                                   bool gravity) {
+  const std::string zero = tm.mimic ? "Eigen::Matrix<S, detail::kTreeDof, 1>::Zero()" : "Eigen::Matrix<S, kDof, 1>::Zero()";
+  const std::string call = fmt::format("detail::tree_inverse_dynamics<S>(links, {}, {}, {})",
+                                       velocity ? full_rates_code(tm, "qd") : zero,
+                                       acceleration ? full_rates_code(tm, "qdd") : zero, gravity ? "true" : "false");
+  if (!tm.mimic)
+    return fmt::format("  const Eigen::Matrix<S, kDof, 1> tree = {};\n"
+                       "  for (int i = 0; i < kDof; ++i) {}[detail::kTreeCoordinate[i]] = tree[i];\n",
+                       call, result);
+  return fmt::format("  const Eigen::Matrix<S, detail::kTreeDof, 1> tree = {};\n"
+                     "  Eigen::Matrix<S, detail::kTreeDof, 1> full;\n"
+                     "  for (int i = 0; i < detail::kTreeDof; ++i) full[detail::kTreeCoordinate[i]] = tree[i];\n"
+                     "  {} = detail::reduced_forces<S>(full);\n",
+                     call, result);
+}
+
+OpCount inverse_dynamics_loops_ops(const TreeLoopModel& tm, bool velocity, bool acceleration) {
+  OpCount ops = tree_inverse_dynamics_ops(tm);
+  if (!tm.mimic) return ops;
+  const auto n = static_cast<long>(tm.tree.coordinate.size());
+  ops.muls += n * ((velocity ? 1 : 0) + (acceleration ? 1 : 0)) + n;  // the rates, A^T
+  ops.adds += n;
+  return ops;
+}
+
+std::string reduced_dynamics_fill() {
+  return "  {  // M and V + G of the full tree, reduced (A^T M A, A^T h), in the order of the factor\n"
+         "    Eigen::Matrix<S, detail::kTreePacked, 1> packed;\n"
+         "    detail::tree_mass_matrix<S>(links, packed);\n"
+         "    Eigen::Matrix<S, kDof, kDof> reduced;\n" +
+         indent(reduced_mass_matrix_code("packed", "reduced"), "  ") +
+         "    for (int i = 0; i < kDof; ++i)\n"
+         "      for (int t = kRowStart[i]; t < kRowStart[i + 1]; ++t) m[t] = reduced(kCoordinate[i], kCoordinate[kRow[t]]);\n"
+         "    Eigen::Matrix<S, kDof, 1> bias;\n" +
+         indent(inverse_dynamics_loops(TreeLoopModel{{}, {}, true}, "bias", true, false, true), "  ") +
+         "    for (int i = 0; i < kDof; ++i) h[i] = bias[kCoordinate[i]];\n"
+         "  }\n";
+}
+
+OpCount reduced_dynamics_fill_ops(const TreeLoopModel& tm) {
+  OpCount ops = tree_mass_matrix_ops(tm);
+  ops += reduced_mass_matrix_ops(tm);
+  ops += inverse_dynamics_loops_ops(tm, true, false);
+  return ops;
 }
 
 std::vector<Output> world_link_inputs(const SymModel& sm, const TreeLoopModel& tm, Program& program,
@@ -118,7 +215,8 @@ std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_t
     root_acceleration += fmt::format("{}{}", root_acceleration.empty() ? "" : ", ",
                                      format_double(g.is_zero() ? 0.0 : -GiNaC::ex_to<GiNaC::numeric>(g.evalf()).to_double()));
   return fill_template(tree_loops_template,
-                       {{"PACKED", std::to_string(tm.tree.row.size())},
+                       {{"TREE_DOF", tm.mimic ? "kFullDof" : "kDof"},
+                        {"PACKED", std::to_string(tm.tree.row.size())},
                         {"COORDINATES", int_list(tm.tree.coordinate)},
                         {"PARENTS", int_list(tm.tree.parent)},
                         {"REVOLUTE", flags},
@@ -135,18 +233,11 @@ const char* const kLoopsNote =
     "\n/// As loops over the tree (model_info.hpp, detail::tree_*): the joints' world axes and origins and\n"
     "/// the links' inertias about the world origin straight-line, the spatial algebra numeric.";
 
-const char* const kZero = "Eigen::Matrix<S, kDof, 1>::Zero()";
-
-// tau, bias, V or G by the loops' recursive Newton-Euler: velocities, accelerations, gravity
-std::string inverse_dynamics_loops(const std::string& result, bool velocity, bool acceleration, bool gravity) {
-  return fmt::format(
-      "  const Eigen::Matrix<S, kDof, 1> tree = detail::tree_inverse_dynamics<S>(links, {}, {}, {});\n"
-      "  for (int i = 0; i < kDof; ++i) {}[detail::kTreeCoordinate[i]] = tree[i];\n",
-      velocity ? "qd.template cast<S>()" : kZero, acceleration ? "qdd.template cast<S>()" : kZero,
-      gravity ? "true" : "false", result);
-}
-
-std::string mass_matrix_loops(const std::string& result) {
+std::string mass_matrix_loops(const TreeLoopModel& tm, const std::string& result) {
+  if (tm.mimic)
+    return "  Eigen::Matrix<S, detail::kTreePacked, 1> m;\n"
+           "  detail::tree_mass_matrix<S>(links, m);\n" +
+           reduced_mass_matrix_code("m", result);
   return fmt::format(
       "  Eigen::Matrix<S, detail::kTreePacked, 1> m;\n"
       "  detail::tree_mass_matrix<S>(links, m);\n"
@@ -210,9 +301,9 @@ void parameter_loops(FunctionSpec& spec, const SymModel& sm, const TreeLoopModel
                    "  for (int k = 0; k < kMovingBodyCount; ++k)\n"
                    "    detail::tree_add_body<S>(links, kLink[k], rotation[k], position.col(k), pi, 10 * k);\n",
                    int_list(moving_link)) +
-           inverse_dynamics_loops(spec.result, true, true, true)}};
+           inverse_dynamics_loops(tm, spec.result, true, true, true)}};
   spec.template_inputs = {"qd", "qdd", "pi"};
-  spec.template_ops = tree_inverse_dynamics_ops(tm);
+  spec.template_ops = inverse_dynamics_loops_ops(tm, true, true);
   spec.template_ops.muls += 89 * bodies;
   spec.template_ops.adds += 75 * bodies;
 }
@@ -244,8 +335,11 @@ std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {
 bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, const SymModel& frames, Program& program,
                       LoopChoice choice) {
   const Model& model = sm.model();
-  if (!model.mimics.empty() || choice == LoopChoice::kUnrolled) return false;
+  if (choice == LoopChoice::kUnrolled) return false;
   const TreeLoopModel tm = tree_loop_model(sm);
+  // with mimic joints the loops run on the full tree, mapped at their boundary; the forward
+  // dynamics and its derivatives are the reduced system's (MimicSystem::reduce derives them)
+  const bool mimic = tm.mimic;
   std::vector<Output> inputs;  // derived on first use
   const auto links = [&]() -> const std::vector<Output>& {
     if (inputs.empty()) inputs = world_link_inputs(frames, tm, program, "links.");
@@ -265,14 +359,15 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
     if (name == "inverse_dynamics" || name == "bias" || name == "coriolis" || name == "gravity") {
       if (!use_tree_loop(choice, model, program, spec.values)) continue;
       const bool velocity = name != "gravity", acceleration = name == "inverse_dynamics";
-      loops = inverse_dynamics_loops(spec.result, velocity, acceleration, name != "coriolis");
-      ops = tree_inverse_dynamics_ops(tm);
+      loops = inverse_dynamics_loops(tm, spec.result, velocity, acceleration, name != "coriolis");
+      ops = inverse_dynamics_loops_ops(tm, velocity, acceleration);
       if (velocity) own.emplace_back("qd");
       if (acceleration) own.emplace_back("qdd");
     } else if (name == "mass_matrix" || name == "kane_a") {
       if (!use_tree_loop(choice, model, program, spec.values)) continue;
-      loops = mass_matrix_loops(spec.result);
+      loops = mass_matrix_loops(tm, spec.result);
       ops = tree_mass_matrix_ops(tm);
+      if (mimic) ops += reduced_mass_matrix_ops(tm);
     } else if (name == "inverse_dynamics_from_parameters") {
       if (!use_tree_loop(choice, model, program, spec.values)) continue;
       spec.brief += kLoopsNote;
@@ -288,7 +383,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
       if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in" ||
           !use_tree_loop(choice, model, program, spec.values))
         continue;
-      const auto n = static_cast<long>(tm.tree.parent.size());
+      const auto n = static_cast<long>(mimic ? mimic_reduction(model).dof() : model.dof());
       spec.brief += "\n/// As the product of inverse_dynamics_derivatives (loops over the tree) with the direction.";
       spec.values.clear();
       spec.template_file = "tree_function.in";
@@ -306,7 +401,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
       continue;
     } else if (name == "forward_dynamics" || (name == "forward_dynamics_derivatives" &&
                                               spec.template_file == "forward_dynamics_derivatives_loop.in")) {
-      if (!use_tree_loop(choice, model, program, extra_values(spec))) continue;
+      if (mimic || !use_tree_loop(choice, model, program, extra_values(spec))) continue;
       if (name == "forward_dynamics" && spec.template_file != "forward_dynamics_loop.in") {
         // the unrolled factorisation becomes the loops of forward_dynamics_loop.in
         spec.brief = spec.brief.substr(0, spec.brief.rfind("unrolled.")) + "as loops over the tree.";

@@ -37,8 +37,7 @@ inline constexpr long kMaxUnrolledCost = 20000;
 /// temporaries counted once) plus 5 per structurally non-zero entry.
 long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values);
 
-/// Whether a function whose unrolled entries are `values` gets its loop form. Never for
-/// a model with mimic joints (its functions are those of the reduced system).
+/// Whether a function whose unrolled entries are `values` gets its loop form.
 bool use_tree_loop(LoopChoice choice, const Model& model, const Program& program,
                    const std::vector<GiNaC::ex>& values);
 
@@ -49,9 +48,34 @@ std::string int_list(const std::vector<int>& v);
 struct TreeLoopModel {
   CoordinateTree tree;
   std::vector<bool> revolute;  ///< by tree position
+  /// the model has mimic joints: the tree is the full system's (every joint a coordinate) and
+  /// the loops map at their boundary (model_info.hpp's detail::full_rates, reduced_forces)
+  bool mimic = false;
 };
 
 TreeLoopModel tree_loop_model(const SymModel& sm);
+
+/// The tree loops' velocity or acceleration argument from the function's `rates` (qd, qdd):
+/// cast to S, or with mimic joints the full system's (A qd).
+std::string full_rates_code(const TreeLoopModel& tm, const std::string& rates);
+OpCount full_rates_ops(const TreeLoopModel& tm);
+
+/// Code: `result` (kDof x kDof) = A^T M A from the full tree's packed rows `packed` of a
+/// model with mimic joints (M of the reduced system).
+std::string reduced_mass_matrix_code(const std::string& packed, const std::string& result);
+OpCount reduced_mass_matrix_ops(const TreeLoopModel& tm);
+
+/// Code: `result` (kDof) = tau, bias, V or G by detail::tree_inverse_dynamics (with mimic
+/// joints on the full tree at A qd, A qdd, then A^T).
+std::string inverse_dynamics_loops(const TreeLoopModel& tm, const std::string& result, bool velocity, bool acceleration,
+                                   bool gravity);
+OpCount inverse_dynamics_loops_ops(const TreeLoopModel& tm, bool velocity, bool acceleration);
+
+/// The FILL of forward_dynamics_loop.in and forward_dynamics_derivatives_loop.in for a model
+/// with mimic joints: the reduced M's packed rows and V + G (in the factor's order) from the
+/// loops on the full tree's links (a TreeLinks named links).
+std::string reduced_dynamics_fill();
+OpCount reduced_dynamics_fill_ops(const TreeLoopModel& tm);
 
 /// \brief The straight-line inputs of the loops, by tree position: each joint's world axis
 /// and child origin (hinges), and the mass, first moment and inertia about the world

@@ -136,9 +136,17 @@ bool KaneTreeLoops::apply(FunctionSpec& spec, LoopChoice choice) {
   if (!com && name != "angular_jacobians" && !kane_b && name != "kane_c") return false;
   if (!use_tree_loop(choice, sm_.model(), program_, spec.values)) return false;
   const std::string& r = spec.result;
+  const bool mimic = tm_.mimic;
   if (com || name == "angular_jacobians") {
     spec.template_file = "jacobians_tree.in";
     spec.extra = inputs({com, com, com, false, false});
+    // the column of position i (with mimic joints the full tree's, added times its multiplier to
+    // the column of the coordinate it follows: J A)
+    const std::string column = fmt::format(
+        mimic ? "{0}[k].col(detail::kFullSource[detail::kTreeCoordinate[i]]) +=\n"
+                "          S(detail::kFullMultiplier[detail::kTreeCoordinate[i]]) *"
+              : "{0}[k].col(detail::kTreeCoordinate[i]) =",
+        r);
     spec.template_values = {
         {"LOCALS", com ? "  detail::TreeBodies<S> bodies;\n" : ""},
         {"LOOPS",
@@ -147,29 +155,44 @@ bool KaneTreeLoops::apply(FunctionSpec& spec, LoopChoice choice) {
                    "  for (int k = 0; k < kBodies; ++k) {{\n"
                    "    const Eigen::Matrix<S, 3, 1> x = bodies.com.col(k);\n"
                    "    for (int i = detail::kTreeBodyLink[k]; i >= 0; i = detail::kTreeParent[i])\n"
-                   "      {0}[k].col(detail::kTreeCoordinate[i]) =\n"
-                   "          detail::kTreeRevolute[i] ? detail::tree_cross<S>(links.axis.col(i), x - links.origin.col(i))\n"
-                   "                                   : Eigen::Matrix<S, 3, 1>(links.axis.col(i));\n"
+                   "      {0}\n"
+                   "          (detail::kTreeRevolute[i] ? detail::tree_cross<S>(links.axis.col(i), x - links.origin.col(i))\n"
+                   "                                    : Eigen::Matrix<S, 3, 1>(links.axis.col(i)));\n"
                    "  }}\n",
-                   r)
+                   column)
              : fmt::format(
                    "  // per body, the axis of each hinge on its path\n"
                    "  for (int k = 0; k < kBodies; ++k)\n"
                    "    for (int i = detail::kTreeBodyLink[k]; i >= 0; i = detail::kTreeParent[i])\n"
-                   "      if (detail::kTreeRevolute[i]) {0}[k].col(detail::kTreeCoordinate[i]) = links.axis.col(i);\n",
-                   r)}};
+                   "      if (detail::kTreeRevolute[i]) {0} links.axis.col(i);\n",
+                   column)}};
     spec.template_inputs = {};
     spec.template_ops = com ? tree_com_jacobians_ops(tm_, link_) : OpCount{};
+    if (mimic) {  // 3 mul and 3 add per column written
+      for (const int l : link_)
+        for (int i = l; i >= 0; i = tm_.tree.parent[static_cast<std::size_t>(i)])
+          if (com || tm_.revolute[static_cast<std::size_t>(i)]) {
+            spec.template_ops.muls += 3;
+            spec.template_ops.adds += 3;
+          }
+    }
     spec.brief += com ? "\n/// As loops over the tree (model_info.hpp, detail::kTree*): the joints' world axes and origins"
                         "\n/// and the bodies' world centres of mass straight-line."
                       : "\n/// As loops over the tree (model_info.hpp, detail::kTree*): the hinges' world axes straight-line.";
   } else {
     spec.template_file = "kane_tree.in";
     spec.extra = inputs({kane_b, kane_b, kane_b, kane_b, true});
+    const std::string call = fmt::format("detail::tree_{}<S>(links, bodies, {})", name, full_rates_code(tm_, "qd"));
     spec.template_values = {
-        {"LOOPS", fmt::format("  {} = detail::tree_{}<S>(links, bodies, qd.template cast<S>());\n", r, name)}};
+        {"LOOPS", fmt::format(mimic ? "  {} = detail::reduced_matrix<S>({});\n" : "  {} = {};\n", r, call)}};
     spec.template_inputs = {"qd"};
     spec.template_ops = kane_b ? tree_kane_b_ops(tm_, link_) : tree_kane_c_ops(tm_, link_);
+    spec.template_ops += full_rates_ops(tm_);
+    if (mimic) {  // A^T X A
+      const auto n = static_cast<long>(tm_.tree.coordinate.size());
+      spec.template_ops.muls += 2 * n * n;
+      spec.template_ops.adds += n * n;
+    }
     spec.brief += fmt::format(
         "\n/// As loops over the tree (model_info.hpp, detail::tree_{}): the joints' world axes{} and the"
         "\n/// bodies' world {}straight-line, the velocities and the subtrees' moments numeric.",
