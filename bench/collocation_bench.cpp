@@ -178,6 +178,14 @@ int main(int argc, char** argv) {
   std::map<std::string, int> ipopt_integers;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      fmt::print(
+          "usage: collocation_bench [--hessian exact|limited-memory] [--derivatives emitted|autodiff|differences]\n"
+          "                         [--problem grip|torque|energy|energy-split ...] [--ipopt NAME=VALUE ...] [N ...]\n"
+          "The chin-up by direct collocation on N intervals (default 50 100), timed with each source of the\n"
+          "dynamics' derivatives and each Hessian; see the comment at the top of bench/collocation_bench.cpp.\n");
+      return 0;
+    }
     if (a == "--ipopt" && i + 1 < argc) {
       const std::string item = argv[++i];
       const std::size_t eq = item.find('=');
@@ -218,7 +226,14 @@ int main(int argc, char** argv) {
       }
       hessians = {h == "exact" ? mbgen::CollocationHessian::kExact : mbgen::CollocationHessian::kLimitedMemory};
     } else {
-      sizes.push_back(std::atoi(a.c_str()));
+      char* end = nullptr;
+      const long n = std::strtol(a.c_str(), &end, 10);
+      if (a.empty() || *end != '\0' || n < 1 || n > 10000) {
+        fmt::print(stderr, "collocation_bench: '{}': expected an option (--help) or a number of intervals, 1 to 10000\n",
+                   a);
+        return 2;
+      }
+      sizes.push_back(static_cast<int>(n));
     }
   }
   if (sizes.empty()) sizes = {50, 100};

@@ -99,7 +99,20 @@ Row measure(const mbgen::Model& model, mbgen::ParamMode mode, int reps,
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int reps = argc > 1 ? std::atoi(argv[1]) : 5;
+  int reps = 5;
+  if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"))) {
+    fmt::print("usage: derivation_bench [REPETITIONS]  (default 5, 1 to 1000)\n");
+    return argc > 2 ? 2 : 0;
+  }
+  if (argc == 2) {
+    char* end = nullptr;
+    const long r = std::strtol(argv[1], &end, 10);
+    if (*argv[1] == '\0' || *end != '\0' || r < 1 || r > 1000) {
+      fmt::print(stderr, "derivation_bench: '{}': expected a number of repetitions, 1 to 1000\n", argv[1]);
+      return 2;
+    }
+    reps = static_cast<int>(r);
+  }
   const auto kane = [](const mbgen::SymModel& sm, mbgen::Program& program) {
     const mbgen::Kane k = mbgen::derive_kane(sm, program);
     std::vector<mbgen::Output> out = outputs("a", k.a);

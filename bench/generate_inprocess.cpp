@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <cstdio>
 #include <exception>
@@ -46,14 +47,21 @@ std::string json_list(const std::vector<double>& v) {
 
 int main(int argc, char** argv) {
   const bool eom = argc == 4 && std::string(argv[3]) == "--eom";
-  if (argc < 2 || argc > 4 || (argc == 4 && !eom)) {
-    std::fprintf(stderr, "usage: generate_inprocess URDF [REPS] [--eom]\n");
-    return 2;
+  const bool help = argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h");
+  if (help || argc < 2 || argc > 4 || (argc == 4 && !eom)) {
+    std::fprintf(help ? stdout : stderr, "usage: generate_inprocess URDF [REPS] [--eom]\n");
+    return help ? 0 : 2;
   }
   try {
     const std::filesystem::path path(argv[1]);
-    const int reps = argc >= 3 ? std::stoi(argv[2]) : 5;
-    if (reps < 1) throw std::invalid_argument("REPS must be >= 1");
+    int reps = 5;
+    if (argc >= 3) {
+      char* end = nullptr;
+      const long r = std::strtol(argv[2], &end, 10);
+      if (*argv[2] == '\0' || *end != '\0' || r < 1 || r > 1000)
+        throw std::invalid_argument(fmt::format("REPS '{}': expected a number, 1 to 1000", argv[2]));
+      reps = static_cast<int>(r);
+    }
     std::vector<double> seconds, cpu_seconds;
     int dof = 0;
     std::size_t bytes = 0;
