@@ -70,19 +70,23 @@ mbgen_add_model(mbgen_mimic_hand_loop MODEL models/mimic_hand.urdf NAME mimic_ha
 mbgen_add_model(mbgen_mimic_hand_tree MODEL models/mimic_hand.urdf NAME mimic_hand_tree DERIVATIVES loop DYNAMICS loop)
 mbgen_add_model(mbgen_mimic_hand_tree_sym MODEL models/mimic_hand.urdf NAME mimic_hand_tree_sym PARAMS symbolic
   DERIVATIVES loop DYNAMICS loop)
+# random_tree7 with two of its joints made mimics (bench/add_mimics.py): body frames turned to z
+# axes, every loop form, against tree7 (defined below) projected
+mbgen_add_model(mbgen_tree7_mimic_loop MODEL models/random_tree7_mimic.urdf NAME tree7_mimic_loop DERIVATIVES loop
+  DYNAMICS loop)
 foreach(m mimic_hand mimic_hand_full)
   mbgen_add_model(mbgen_${m}_constrained MODEL models/${m}.urdf NAME ${m}_constrained
     CONSTRAINTS ${CMAKE_CURRENT_SOURCE_DIR}/models/mimic_hand.constraints.yaml)
 endforeach()
 target_link_libraries(mbgen_tests PRIVATE mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_hand_tree
-  mbgen_mimic_hand_tree_sym mbgen_mimic_hand_constrained
+  mbgen_mimic_hand_tree_sym mbgen_tree7_mimic_loop mbgen_mimic_hand_constrained
   mbgen_mimic_hand_full_constrained)
 # the same test alone, for a quick run without building the whole suite (not in ctest:
 # mbgen_tests holds it)
 add_executable(mbgen_mimic_tests EXCLUDE_FROM_ALL mimic_joint_test.cpp)
 target_link_libraries(mbgen_mimic_tests PRIVATE mbgen::model mbgen_mimic_chain mbgen_mimic_chain_full mbgen_mimic_hand
   mbgen_mimic_hand_full mbgen_mimic_hand_sym mbgen_mimic_hand_loop mbgen_mimic_hand_tree mbgen_mimic_hand_tree_sym
-  mbgen_mimic_chain24 mbgen_mimic_chain24_full
+  mbgen_tree7_mimic_loop mbgen_tree7 mbgen_mimic_chain24 mbgen_mimic_chain24_full
   mbgen_mimic_hand_constrained mbgen_mimic_hand_full_constrained GTest::gtest_main mbgen_warnings)
 target_include_directories(mbgen_mimic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mbgen_mimic_tests PRIVATE MBGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

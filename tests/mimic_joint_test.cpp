@@ -17,6 +17,8 @@
 #include "mimic_hand_sym.hpp"
 #include "mimic_hand_tree.hpp"
 #include "mimic_hand_tree_sym.hpp"
+#include "tree7.hpp"
+#include "tree7_mimic_loop.hpp"
 
 #include "cli_runner.hpp"
 #include "model_io.hpp"
@@ -32,6 +34,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -99,6 +102,8 @@ MBGEN_MIMIC_FUNCTIONS(mimic_hand_sym, MBGEN_FORWARD_WITH_PARAMETERS)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_loop, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_tree, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_hand_tree_sym, MBGEN_FORWARD_WITH_PARAMETERS)
+MBGEN_MIMIC_FUNCTIONS(tree7, MBGEN_FORWARD)
+MBGEN_MIMIC_FUNCTIONS(tree7_mimic_loop, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_chain24, MBGEN_FORWARD)
 MBGEN_MIMIC_FUNCTIONS(mimic_chain24_full, MBGEN_FORWARD)
 #undef MBGEN_FORWARD_WITH_PARAMETERS
@@ -146,6 +151,23 @@ MimicMap chain24_map() {
   m.b(4) = 0.3;
   for (int k = 5; k < 23; ++k) m.a(k, k - 1) = 1.0;  // j6 .. j22, finger_l
   m.a(23, 21) = 1.0;
+  return m;
+}
+
+// random_tree7_mimic.urdf: random_tree7.urdf with joint_6 (prismatic) = -0.395 joint_5 + 0.05
+// and joint_3 = 0.586 joint_2 + 0.05; coordinates joint_9, joint_4, joint_5, joint_2, joint_8 of
+// the joints joint_9, joint_6, joint_4, joint_5, joint_2, joint_3, joint_8 (tree7's order)
+MimicMap tree7_map() {
+  MimicMap m{MatrixXd::Zero(7, 5), VectorXd::Zero(7)};
+  m.a(0, 0) = 1.0;
+  m.a(1, 2) = -0.395;
+  m.b(1) = 0.05;
+  m.a(2, 1) = 1.0;
+  m.a(3, 2) = 1.0;
+  m.a(4, 3) = 1.0;
+  m.a(5, 3) = 0.586;
+  m.b(5) = 0.05;
+  m.a(6, 4) = 1.0;
   return m;
 }
 
@@ -300,6 +322,18 @@ TEST(MimicJoint, TreeLoopsGiveTheSameReducedSystem) {
 
 TEST(MimicJoint, TreeLoopsWithSymbolicParametersGiveTheSameReducedSystem) {
   check_reduced_system<mimic_hand_tree_sym_functions, mimic_hand_full_functions>(hand_map(), 17);
+}
+
+// a random 3D tree (prismatic and revolute joints, branches, a prismatic mimic of a hinge) whose
+// dynamics take the body frames turned to z axes, every loop form
+TEST(MimicJoint, TreeLoopsOnARandomTreeGiveTheProjectedFullTree) {
+  namespace r = mbgen::models::tree7_mimic_loop;
+  namespace f = mbgen::models::tree7;
+  const std::vector<std::string> full{"joint_9", "joint_6", "joint_4", "joint_5", "joint_2", "joint_3", "joint_8"};
+  const std::vector<std::string> reduced{"joint_9", "joint_4", "joint_5", "joint_2", "joint_8"};
+  ASSERT_EQ(std::vector<std::string>(f::kJointNames.begin(), f::kJointNames.end()), full);
+  ASSERT_EQ(std::vector<std::string>(r::kJointNames.begin(), r::kJointNames.end()), reduced);
+  check_reduced_system<tree7_mimic_loop_functions, tree7_functions>(tree7_map(), 18);
 }
 
 // and the header holds the loops of the full tree (kTreeDof exists only where a function uses them)
