@@ -131,16 +131,17 @@ endforeach()
 # These instantiate the large emitted derivative functions for many models, in double and
 # with AutoDiffScalar: g++ 12 needs minutes for them at -O3 (and stopped with an internal
 # compiler error in gimple_duplicate_bb on one), seconds at -O0, where they still run in
-# well under a second; the checks are numerical, not timings.
+# well under a second; the checks are numerical, not timings. mimic_joint_test instantiates
+# every function of 13 models (57 s of g++ at -O1, 36 s at -O0).
 set_source_files_properties(generated_derivatives_test.cpp generated_derivatives_random_test.cpp
   generated_derivatives_tree7_test.cpp generated_derivatives_loop_test.cpp generated_regressor_test.cpp
-  PROPERTIES COMPILE_OPTIONS -O0)
+  mimic_joint_test.cpp PROPERTIES COMPILE_OPTIONS -O0)
 # Every test unit parses gtest and Eigen (about 1.7 s of g++ each): once, precompiled. Not for
 # the units at -O0 above (a header precompiled at another optimisation level does not apply)
 target_precompile_headers(mbgen_tests PRIVATE <gtest/gtest.h> <Eigen/Dense>)
 set_source_files_properties(generated_derivatives_test.cpp generated_derivatives_random_test.cpp
   generated_derivatives_tree7_test.cpp generated_derivatives_loop_test.cpp generated_regressor_test.cpp
-  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  mimic_joint_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 gtest_discover_tests(mbgen_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed package used by an outside project (examples/embed): install,
