@@ -19,8 +19,7 @@ long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values)
   return count_flops(program, values) + 5 * static_cast<long>(entries);
 }
 
-bool use_tree_loop(LoopChoice choice, const Model& model, const Program& program, const std::vector<GiNaC::ex>& values) {
-  (void)model;
+bool use_tree_loop(LoopChoice choice, const Program& program, const std::vector<GiNaC::ex>& values) {
   if (choice == LoopChoice::kUnrolled) return false;
   return choice == LoopChoice::kLoop || unrolled_cost(program, values) > kMaxUnrolledCost;
 }
@@ -357,19 +356,19 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
     OpCount ops;
     std::vector<std::string> own;
     if (name == "inverse_dynamics" || name == "bias" || name == "coriolis" || name == "gravity") {
-      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      if (!use_tree_loop(choice, program, spec.values)) continue;
       const bool velocity = name != "gravity", acceleration = name == "inverse_dynamics";
       loops = inverse_dynamics_loops(tm, spec.result, velocity, acceleration, name != "coriolis");
       ops = inverse_dynamics_loops_ops(tm, velocity, acceleration);
       if (velocity) own.emplace_back("qd");
       if (acceleration) own.emplace_back("qdd");
     } else if (name == "mass_matrix" || name == "kane_a") {
-      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      if (!use_tree_loop(choice, program, spec.values)) continue;
       loops = mass_matrix_loops(tm, spec.result);
       ops = tree_mass_matrix_ops(tm);
       if (mimic) ops += reduced_mass_matrix_ops(tm);
     } else if (name == "inverse_dynamics_from_parameters") {
-      if (!use_tree_loop(choice, model, program, spec.values)) continue;
+      if (!use_tree_loop(choice, program, spec.values)) continue;
       spec.brief += kLoopsNote;
       spec.values.clear();
       spec.template_file = "tree_function.in";
@@ -381,7 +380,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
       const auto idd = std::find_if(specs.begin(), specs.end(),
                                     [](const FunctionSpec& s) { return s.name == "inverse_dynamics_derivatives"; });
       if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in" ||
-          !use_tree_loop(choice, model, program, spec.values))
+          !use_tree_loop(choice, program, spec.values))
         continue;
       const auto n = static_cast<long>(mimic ? mimic_reduction(model).dof() : model.dof());
       spec.brief += "\n/// As the product of inverse_dynamics_derivatives (loops over the tree) with the direction.";
@@ -401,7 +400,7 @@ bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, cons
       continue;
     } else if (name == "forward_dynamics" || (name == "forward_dynamics_derivatives" &&
                                               spec.template_file == "forward_dynamics_derivatives_loop.in")) {
-      if (mimic || !use_tree_loop(choice, model, program, extra_values(spec))) continue;
+      if (mimic || !use_tree_loop(choice, program, extra_values(spec))) continue;
       if (name == "forward_dynamics" && spec.template_file != "forward_dynamics_loop.in") {
         // the unrolled factorisation becomes the loops of forward_dynamics_loop.in
         spec.brief = spec.brief.substr(0, spec.brief.rfind("unrolled.")) + "as loops over the tree.";

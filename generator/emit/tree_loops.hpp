@@ -38,8 +38,7 @@ inline constexpr long kMaxUnrolledCost = 20000;
 long unrolled_cost(const Program& program, const std::vector<GiNaC::ex>& values);
 
 /// Whether a function whose unrolled entries are `values` gets its loop form.
-bool use_tree_loop(LoopChoice choice, const Model& model, const Program& program,
-                   const std::vector<GiNaC::ex>& values);
+bool use_tree_loop(LoopChoice choice, const Program& program, const std::vector<GiNaC::ex>& values);
 
 /// Integers for an array initialiser, 16 to a line.
 std::string int_list(const std::vector<int>& v);
@@ -104,6 +103,9 @@ std::string tree_loops_block(const SymModel& sm, const std::string& tree_loops_t
 /// tree_loops_block (model_info.hpp must then hold it). The loops' world quantities (links,
 /// Kane's bodies) are derived on `frames` (sm or sm.with_axes_along_z(): the same world
 /// values), the regressor's body rotations on `sm` (its parameters are in sm's body frames).
+/// With mimic joints (TreeLoopModel::mimic) the loops run on the full tree and map at their
+/// boundary; forward_dynamics and forward_dynamics_derivatives are left to MimicSystem::reduce,
+/// which factors the reduced M filled from the same loops.
 bool apply_tree_loops(std::vector<FunctionSpec>& specs, const SymModel& sm, const SymModel& frames, Program& program,
                       LoopChoice choice);
 

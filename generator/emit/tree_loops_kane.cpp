@@ -134,7 +134,7 @@ bool KaneTreeLoops::apply(FunctionSpec& spec, LoopChoice choice) {
   const std::string& name = spec.name;
   const bool com = name == "com_jacobians", kane_b = name == "kane_b";
   if (!com && name != "angular_jacobians" && !kane_b && name != "kane_c") return false;
-  if (!use_tree_loop(choice, sm_.model(), program_, spec.values)) return false;
+  if (!use_tree_loop(choice, program_, spec.values)) return false;
   const std::string& r = spec.result;
   const bool mimic = tm_.mimic;
   if (com || name == "angular_jacobians") {
