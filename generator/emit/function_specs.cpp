@@ -291,10 +291,6 @@ FunctionSpec forward_dynamics_derivatives_spec(const SymModel& sm, const Dynamic
   return fdd;
 }
 
-const char* const kPartialsLoopReturn =
-    "  return detail::inverse_dynamics_derivatives_loops<S>(axis, origin, moment, inertia, mass, qd.template cast<S>(),\n"
-    "                                                       qdd.template cast<S>());\n";
-
 std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& frames, const Dynamics& d,
                                            Program& program, DerivativeChoice choice) {
   const int n = sm.dof();
@@ -364,9 +360,13 @@ std::vector<FunctionSpec> derivative_specs(const SymModel& sm, const SymModel& f
                            {"ROWS", int_list(tree.row)},
                            {"PACKED", std::to_string(tree.row.size())},
                            {"ROOT_ACCELERATION", root_acceleration},
-                           {"N", "kDof"},
-                           {"RETURN", kPartialsLoopReturn}};
-    idd.template_ops = world_recursion_loop_ops(tree, revolute);
+                           {"N", tm.mimic ? "detail::kFullDof" : "kDof"},
+                           {"RETURN", "  return " + partials_loops_call(tm, "", "qdd") + ";\n"}};
+    if (tm.mimic) {  // the recursion on the full tree (every joint a coordinate), reduced at its boundary
+      idd.template_values["RESULT_TYPE"] = "detail::FullInverseDynamicsDerivatives<S>";  // of the loops
+      idd.brief += "\n/// With mimic joints on the full tree (every joint a coordinate), then A^T (d tau / d x) A.";
+    }
+    idd.template_ops = partials_loops_ops(tm);
   }
   specs.push_back(std::move(idd));
 

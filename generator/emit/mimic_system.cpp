@@ -288,8 +288,6 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
   Dynamics d;
   d.n = map_.dof();
   std::vector<Output> links;  // the tree loops' straight-line inputs, where M or V + G use them
-  bool partials_loops = false;  // inverse_dynamics_derivatives as loops (and their arithmetic)
-  OpCount partials_ops;
   InverseDynamicsPartials id;
   bool unrolled_partials = false;
   for (FunctionSpec& s : specs) {
@@ -307,10 +305,6 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
       id.dtau_dq = s.fields[0].values;
       id.dtau_dqd = s.fields[1].values;
       unrolled_partials = true;
-    } else if (s.name == "inverse_dynamics_derivatives") {
-      reduce_partials_loops(s);
-      partials_loops = true;
-      partials_ops = s.template_ops;
     }
     // M or V + G as loops over the full tree: the forward dynamics reduce them from the same loops
     if ((s.name == "mass_matrix" || s.name == "bias") && s.template_file == "tree_function.in" && links.empty())
@@ -323,7 +317,7 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
   const auto on_tree_loops = [&](FunctionSpec& s) {
     s.extra = links;
     s.template_values["LINKS"] = "  detail::TreeLinks<S> links;\n";
-    s.template_values["FILL"] = reduced_dynamics_fill();
+    s.template_values["FILL"] = reduced_dynamics_fill(tm);
     s.template_ops += reduced_dynamics_fill_ops(tm);
   };
   for (FunctionSpec& s : specs) {
@@ -343,33 +337,11 @@ void MimicSystem::reduce(std::vector<FunctionSpec>& specs, Program& program) con
       } else {
         s = forward_dynamics_derivatives_spec(red, Dynamics{}, nullptr, program);
         on_tree_loops(s);
-        if (partials_loops) {  // the partials from their loops on the same links, not a call computing them again
-          s.template_values["PARTIALS"] = fmt::format(
-              "detail::reduced_partials<S>(detail::inverse_dynamics_derivatives_loops<S>(\n"
-              "      links.axis, links.origin, links.moment, links.inertia, links.mass, detail::full_rates<S>(qd),\n"
-              "      detail::full_rates<S>({}.qdd)))",
-              s.result);
-          s.calls.clear();
-          s.template_ops += partials_ops;
-          s.brief += "\n/// The partials by the loops of inverse_dynamics_derivatives on the same links.";
-        }
+        share_partials_links(s, specs, tm);
       }
       s.brief += kDense;
     }
   }
-}
-
-void MimicSystem::reduce_partials_loops(FunctionSpec& idd) const {
-  // the world recursion's loops on the full tree at A qd, A qdd, then A^T (d tau / d x) A
-  idd.template_values["N"] = "detail::kFullDof";
-  idd.template_values["RESULT_TYPE"] = "detail::FullInverseDynamicsDerivatives<S>";  // of the loops
-  idd.template_values["RETURN"] =
-      "  return detail::reduced_partials<S>(detail::inverse_dynamics_derivatives_loops<S>(\n"
-      "      axis, origin, moment, inertia, mass, detail::full_rates<S>(qd), detail::full_rates<S>(qdd)));\n";
-  const long n = map_.full_dof();
-  idd.template_ops.muls += 2 * n + 2 * (2 * n * n);
-  idd.template_ops.adds += 2 * (n * n);
-  idd.brief += "\n/// With mimic joints on the full tree (every joint a coordinate), then A^T (d tau / d x) A.";
 }
 
 }  // namespace mbgen

@@ -49,8 +49,6 @@ class MimicSystem {
   std::vector<std::string> relations() const;
 
  private:
-  // inverse_dynamics_derivatives as the loops of the full tree, reduced at the boundary
-  void reduce_partials_loops(FunctionSpec& idd) const;
 
   const SymModel* full_;
   MimicReduction map_;

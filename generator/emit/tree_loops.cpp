@@ -110,7 +110,7 @@ OpCount inverse_dynamics_loops_ops(const TreeLoopModel& tm, bool velocity, bool 
   return ops;
 }
 
-std::string reduced_dynamics_fill() {
+std::string reduced_dynamics_fill(const TreeLoopModel& tm) {
   return "  {  // M and V + G of the full tree, reduced (A^T M A, A^T h), in the order of the factor\n"
          "    Eigen::Matrix<S, detail::kTreePacked, 1> packed;\n"
          "    detail::tree_mass_matrix<S>(links, packed);\n"
@@ -119,9 +119,36 @@ std::string reduced_dynamics_fill() {
          "    for (int i = 0; i < kDof; ++i)\n"
          "      for (int t = kRowStart[i]; t < kRowStart[i + 1]; ++t) m[t] = reduced(kCoordinate[i], kCoordinate[kRow[t]]);\n"
          "    Eigen::Matrix<S, kDof, 1> bias;\n" +
-         indent(inverse_dynamics_loops(TreeLoopModel{{}, {}, true}, "bias", true, false, true), "  ") +
+         indent(inverse_dynamics_loops(tm, "bias", true, false, true), "  ") +
          "    for (int i = 0; i < kDof; ++i) h[i] = bias[kCoordinate[i]];\n"
          "  }\n";
+}
+
+std::string partials_loops_call(const TreeLoopModel& tm, const std::string& links, const std::string& qdd) {
+  const std::string call = fmt::format(
+      "detail::inverse_dynamics_derivatives_loops<S>(\n"
+      "      {0}axis, {0}origin, {0}moment, {0}inertia, {0}mass, {1}, {2})",
+      links, full_rates_code(tm, "qd"), full_rates_code(tm, qdd));
+  return tm.mimic ? "detail::reduced_partials<S>(" + call + ")" : call;
+}
+
+OpCount partials_loops_ops(const TreeLoopModel& tm) {
+  OpCount ops = world_recursion_loop_ops(tm.tree, tm.revolute);
+  if (!tm.mimic) return ops;
+  const auto n = static_cast<long>(tm.tree.coordinate.size());
+  ops.muls += 2 * n + 2 * (2 * n * n);  // A qd, A qdd, then A^T X A twice
+  ops.adds += 2 * (n * n);
+  return ops;
+}
+
+void share_partials_links(FunctionSpec& spec, const std::vector<FunctionSpec>& specs, const TreeLoopModel& tm) {
+  const auto idd = std::find_if(specs.begin(), specs.end(),
+                                [](const FunctionSpec& s) { return s.name == "inverse_dynamics_derivatives"; });
+  if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in") return;
+  spec.template_values["PARTIALS"] = partials_loops_call(tm, "links.", spec.result + ".qdd");
+  spec.calls.clear();
+  spec.template_ops += partials_loops_ops(tm);
+  spec.brief += "\n/// The partials by the loops of inverse_dynamics_derivatives on the same links.";
 }
 
 OpCount reduced_dynamics_fill_ops(const TreeLoopModel& tm) {
@@ -305,22 +332,6 @@ void parameter_loops(FunctionSpec& spec, const SymModel& sm, const TreeLoopModel
   spec.template_ops = inverse_dynamics_loops_ops(tm, true, true);
   spec.template_ops.muls += 89 * bodies;
   spec.template_ops.adds += 75 * bodies;
-}
-
-// forward_dynamics_derivatives on the links: with inverse_dynamics_derivatives as loops too,
-// its partials come from their loops on the same links, not from a call that would compute
-// the links again (64 dof: the call compiled them twice, 26 s)
-void share_partials_links(FunctionSpec& spec, const std::vector<FunctionSpec>& specs, const TreeLoopModel& tm) {
-  const auto idd = std::find_if(specs.begin(), specs.end(),
-                                [](const FunctionSpec& s) { return s.name == "inverse_dynamics_derivatives"; });
-  if (idd == specs.end() || idd->template_file != "inverse_dynamics_derivatives_loop.in") return;
-  spec.template_values["PARTIALS"] = fmt::format(
-      "detail::inverse_dynamics_derivatives_loops<S>(\n"
-      "      links.axis, links.origin, links.moment, links.inertia, links.mass, qd.template cast<S>(), {}.qdd)",
-      spec.result);
-  spec.calls.clear();
-  spec.template_ops += world_recursion_loop_ops(tm.tree, tm.revolute);
-  spec.brief += "\n/// The partials by the loops of inverse_dynamics_derivatives on the same links.";
 }
 
 std::vector<GiNaC::ex> extra_values(const FunctionSpec& spec) {

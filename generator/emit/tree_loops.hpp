@@ -73,8 +73,20 @@ OpCount inverse_dynamics_loops_ops(const TreeLoopModel& tm, bool velocity, bool 
 /// The FILL of forward_dynamics_loop.in and forward_dynamics_derivatives_loop.in for a model
 /// with mimic joints: the reduced M's packed rows and V + G (in the factor's order) from the
 /// loops on the full tree's links (a TreeLinks named links).
-std::string reduced_dynamics_fill();
+std::string reduced_dynamics_fill(const TreeLoopModel& tm);
 OpCount reduced_dynamics_fill_ops(const TreeLoopModel& tm);
+
+/// The call of detail::inverse_dynamics_derivatives_loops (inverse_dynamics_derivatives_loop.in)
+/// on the link arrays `links`axis, origin, moment, inertia, mass at qd and `qdd`; with mimic
+/// joints at A qd and A qdd, reduced to A^T (d tau / d x) A (detail::reduced_partials).
+std::string partials_loops_call(const TreeLoopModel& tm, const std::string& links, const std::string& qdd);
+/// Its arithmetic, exact.
+OpCount partials_loops_ops(const TreeLoopModel& tm);
+
+/// forward_dynamics_derivatives on the tree loops' links: with inverse_dynamics_derivatives as
+/// loops too, its partials come from their loops on the same links, not from a call that would
+/// compute the links again (64 dof: the call compiled them twice, 26 s).
+void share_partials_links(FunctionSpec& spec, const std::vector<FunctionSpec>& specs, const TreeLoopModel& tm);
 
 /// \brief The straight-line inputs of the loops, by tree position: each joint's world axis
 /// and child origin (hinges), and the mass, first moment and inertia about the world
